@@ -145,6 +145,9 @@ arc_setup() {
   # Keep discovery on this machine unless the user asks for the network.
   export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
   export ARC_ROS_MODE="$mode"
+  # The controllers' matrices are small: a woken BLAS thread pool only spins and steals one of
+  # the two cores from the other nodes (docs/performance.md).
+  export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 }
 
 arc_setup

@@ -42,9 +42,12 @@ def r_for_si(si, vx=25.0, mu=1.0):
     return si * mu * G / vx
 
 
-@pytest.fixture
-def allocator():
-    return Allocator(PARAMS, VEHICLE)
+SOLVERS = ('daqp', 'osqp')
+
+
+@pytest.fixture(params=SOLVERS)
+def allocator(request):
+    return Allocator(dataclasses.replace(PARAMS, solver=request.param), VEHICLE)
 
 
 def test_stability_index_follows_eq_27():
@@ -225,20 +228,24 @@ def test_non_finite_input_returns_the_zero_fallback(allocator):
     np.testing.assert_array_equal(res.torque, 0.0)
 
 
-def test_solver_failure_falls_back_to_the_clipped_equal_split():
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_solver_failure_falls_back_to_the_clipped_equal_split(solver):
     osqp = dataclasses.replace(PARAMS.osqp, max_iter=1, polishing=False)
-    allocator = Allocator(dataclasses.replace(PARAMS, osqp=osqp), VEHICLE)
+    daqp = dataclasses.replace(PARAMS.daqp, iter_limit=1)
+    allocator = Allocator(dataclasses.replace(PARAMS, solver=solver, osqp=osqp, daqp=daqp),
+                          VEHICLE)
     res = allocator.step(2000.0, 40000.0, make_state(r=r_for_si(0.5)))
     assert res.fallback and not res.solved
     np.testing.assert_allclose(res.fx, res.fx_bound)   # 10 kN per wheel, clipped
 
 
-def test_repeated_sequences_give_identical_results():
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_repeated_sequences_give_identical_results(solver):
     rng = np.random.default_rng(3)
     cases = [random_case(rng) for _ in range(50)]
     runs = []
     for _ in range(2):
-        allocator = Allocator(PARAMS, VEHICLE)
+        allocator = Allocator(dataclasses.replace(PARAMS, solver=solver), VEHICLE)
         runs.append(np.array([allocator.step(*case).fx for case in cases]))
     np.testing.assert_array_equal(runs[0], runs[1])
 

@@ -20,6 +20,12 @@ from arc_tvc_mpc.core.mpc import CONFIGS, LinearMpc, MpcState, beta_bound
 from arc_tvc_mpc.core.reference import ReferencePath, dlc_path
 from arc_tvc_plant.core.vehicle import G
 
+SOLVERS = ('osqp', 'daqp')
+
+
+def with_solver(params, solver):
+    return dataclasses.replace(params, solver=solver)
+
 
 def straight(speed):
     x = np.linspace(-100.0, 900.0, 1001)
@@ -27,9 +33,10 @@ def straight(speed):
 
 
 def tight(params):
-    return dataclasses.replace(params, osqp=dataclasses.replace(
-        params.osqp, eps_abs=1e-10, eps_rel=1e-10, max_iter=100000, max_iter_cold=100000,
-        polishing=True))
+    return dataclasses.replace(
+        params, osqp=dataclasses.replace(params.osqp, eps_abs=1e-10, eps_rel=1e-10,
+                                         max_iter=100000, max_iter_cold=100000, polishing=True),
+        daqp=dataclasses.replace(params.daqp, primal_tol=1e-10))
 
 
 def solve_clarabel(P, q, A, lb, ub):
@@ -49,10 +56,11 @@ def solve_clarabel(P, q, A, lb, ub):
     return str(sol.status), np.array(sol.x), y
 
 
-def test_unconstrained_first_move_equals_minus_H_inverse_f(params, vehicle):
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_unconstrained_first_move_equals_minus_H_inverse_f(params, vehicle, solver):
     u = 20.0
     for config in CONFIGS:
-        mpc = LinearMpc(tight(params), vehicle, config, straight(u))
+        mpc = LinearMpc(tight(with_solver(params, solver)), vehicle, config, straight(u))
         state = MpcState(x=0.0, y=0.15, psi=-0.01, vx=u, vy=0.05, r=0.01)
         res = mpc.step(state)
         # Independent condensing of eq. 23: H = Su' Q Su + R, f = Su' Q Sx xi (kappa = 0).
@@ -94,11 +102,12 @@ def test_tight_rate_limit_is_respected_exactly(params, vehicle):
     np.testing.assert_allclose(moves[:5], rate * params.Ts, rtol=1e-3)   # and it binds
 
 
-def test_osqp_agrees_with_clarabel_on_the_same_qp(params, vehicle):
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_solver_agrees_with_clarabel_on_the_same_qp(params, vehicle, solver):
     rng = np.random.default_rng(11)
     u = 30.0
     for config in CONFIGS:
-        mpc = LinearMpc(params, vehicle, config, dlc_path(speed=u), mu=0.3)
+        mpc = LinearMpc(with_solver(params, solver), vehicle, config, dlc_path(speed=u), mu=0.3)
         for _ in range(3):
             state = MpcState(x=rng.uniform(60.0, 140.0), y=rng.uniform(-1.0, 4.5),
                              psi=rng.uniform(-0.1, 0.1), vx=u, vy=rng.uniform(-1.0, 1.0),
@@ -114,10 +123,12 @@ def test_osqp_agrees_with_clarabel_on_the_same_qp(params, vehicle):
             du_max = np.array([vehicle.delta_rate_max, vehicle.gamma_rate_max,
                                params.mz_rate_max])[ch] * params.Ts
             first = np.array([res.delta_f, res.gamma_r, res.delta_mz])[ch] / du_max
-            # OSQP stops at eps 1e-4 on the residuals of a QP that is flat along the redundant
-            # actuator mixes; the first normalized move agrees to 5 % of a rate step.
-            np.testing.assert_allclose(first, np.clip(z_ref[:len(ch)], -1, 1), atol=5e-2)
-            np.testing.assert_allclose(res.slack, max(v[-1], 0.0), atol=1e-3)
+            # The QP is flat along the redundant actuator mixes. OSQP stops at eps 1e-3 on the
+            # residuals: the first normalized move agrees to 5 % of a rate step. DAQP solves
+            # its active set exactly; Clarabel's own gap tolerance (1e-8) leaves ~1e-4 there.
+            atol = {'osqp': (5e-2, 1e-3), 'daqp': (1e-3, 1e-6)}[solver]
+            np.testing.assert_allclose(first, np.clip(z_ref[:len(ch)], -1, 1), atol=atol[0])
+            np.testing.assert_allclose(res.slack, max(v[-1], 0.0), atol=atol[1])
 
 
 def closed_loop(params, vehicle, config, u, path, mu=0.85, distance=230.0):
@@ -236,12 +247,16 @@ def test_beta_bound_eq26_is_near_zero_at_speed_and_eq27_is_not():
     assert beta_bound('eq27', 0.85, 140 / 3.6) == pytest.approx(math.atan(0.02 * 0.85 * G))
 
 
-def test_solver_failure_applies_the_shifted_previous_plan(params, vehicle):
-    mpc = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(20.0))
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_solver_failure_applies_the_shifted_previous_plan(params, vehicle, solver):
+    # One iteration per tick, the cold-start budget for the first solve.
+    p = with_solver(params, solver)
+    p = dataclasses.replace(p, osqp=dataclasses.replace(p.osqp, max_iter=1, check_termination=1),
+                            daqp=dataclasses.replace(p.daqp, iter_limit=1))
+    mpc = LinearMpc(p, vehicle, 'afs_tvc_ac', straight(20.0))
     state = MpcState(x=0.0, y=1.0, psi=0.0, vx=20.0, vy=0.0, r=0.0)
-    mpc.step(state)
+    assert mpc.step(state).solved
     plan = mpc._plan.copy()
-    mpc._solver.update_settings(max_iter=1)
     res = mpc.step(dataclasses.replace(state, y=-2.0))
     assert res.fallback and not res.solved and res.status == 'max_iter_fallback'
     # The shifted plan, clipped onto the rate limits around the input applied before.
@@ -252,15 +267,20 @@ def test_solver_failure_applies_the_shifted_previous_plan(params, vehicle):
     assert np.all(np.isfinite(res.predicted)) and np.all(np.isfinite(res.predicted_xy))
 
 
-def test_first_step_failure_holds_zero_inputs(params, vehicle):
-    p = dataclasses.replace(params, osqp=dataclasses.replace(
-        params.osqp, max_iter=1, max_iter_cold=1, check_termination=1))
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_first_step_failure_holds_zero_inputs(params, vehicle, solver):
+    p = dataclasses.replace(
+        with_solver(params, solver),
+        osqp=dataclasses.replace(params.osqp, max_iter=1, max_iter_cold=1, check_termination=1),
+        daqp=dataclasses.replace(params.daqp, iter_limit=1, iter_limit_cold=1))
     res = LinearMpc(p, vehicle, 'afs', straight(20.0)).step(
         MpcState(x=0.0, y=2.0, psi=0.0, vx=20.0, vy=0.0, r=0.0))
     assert res.fallback and res.delta_f == 0.0
 
 
-def test_runs_are_deterministic_and_reset_restarts_them(params, vehicle):
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_runs_are_deterministic_and_reset_restarts_them(params, vehicle, solver):
+    params = with_solver(params, solver)
     u = 25.0
     path = dlc_path(speed=u)
 
@@ -306,3 +326,37 @@ def test_bad_arguments_are_rejected(params, vehicle):
     res = LinearMpc(params, vehicle, 'afs', no_speed, v_ref=20.0).step(
         MpcState(x=0.0, y=0.0, psi=0.0, vx=19.0, vy=0.0, r=0.0))
     assert res.fx_demand > 0.0
+
+
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_frozen_channel_stays_at_its_value_and_the_others_still_act(params, vehicle, solver):
+    u = 60.0 / 3.6
+    mpc = LinearMpc(with_solver(params, solver), vehicle, 'afs_tvc_ac', dlc_path(speed=u), mu=0.85)
+    sim = LinearBicycle(vehicle, u, x=-20.0)
+    held = 0.3 * vehicle.gamma_max
+    log = []
+    for k in range(int(230.0 / (u * params.Ts))):
+        if k == 100:
+            mpc.freeze_channel(1, held)
+        if k == 300:
+            mpc.freeze_channel(1, None)
+        res = mpc.step(sim.state())
+        U = np.array([res.delta_f, res.gamma_r, res.delta_mz])
+        log.append(U)
+        sim.advance(U, params.Ts)
+    log = np.array(log)
+    np.testing.assert_array_equal(log[100:300, 1], held)
+    assert np.ptp(log[100:300, 0]) > 0.01 and np.ptp(log[100:300, 2]) > 10.0
+    assert np.ptp(log[300:, 1]) > 1e-4                      # released, it acts again
+
+
+def test_frozen_channel_survives_reset_and_absent_channels_are_rejected(params, vehicle):
+    mpc = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(20.0))
+    mpc.freeze_channel(0, 0.01)
+    mpc.reset()
+    res = mpc.step(MpcState(x=0.0, y=1.0, psi=0.0, vx=20.0, vy=0.0, r=0.0))
+    assert res.solved and res.delta_f == 0.01 and res.delta_mz != 0.0
+    with pytest.raises(ValueError, match='channel 1 \\(gamma_r\\)'):
+        LinearMpc(params, vehicle, 'afs_tvc', straight(20.0)).freeze_channel(1, 0.0)
+    with pytest.raises(ValueError, match='channel 2 \\(delta_mz\\)'):
+        LinearMpc(params, vehicle, 'afs', straight(20.0)).freeze_channel(2, None)

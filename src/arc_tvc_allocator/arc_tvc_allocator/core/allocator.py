@@ -6,8 +6,8 @@ scaled by F_n = m g / 4 inside the QP. Each tick the allocator
 1. estimates the wheel loads (eq. 10), slip angles and lateral forces (eq. 9),
 2. bounds every F_x by the friction circle and the motor envelope (eq. 28),
 3. picks the mode from the stability index (eq. 27) and the tire saturation flags,
-4. solves one OSQP problem in which the force and yaw-moment residuals are variables, fixed
-   to zero by their bounds where the mode makes them equalities, and
+4. solves one QP (DAQP or OSQP, ``params.solver``) in which the force and yaw-moment residuals
+   are variables, fixed to zero by their bounds where the mode makes them equalities, and
 5. returns T = F_x r_w (eq. 29).
 
 The QP of each mode, the normalization of the weights and every choice the paper leaves open
@@ -20,6 +20,7 @@ import math
 import time
 from dataclasses import dataclass, field
 
+import daqp
 import numpy as np
 import osqp
 import scipy.sparse as sp
@@ -44,6 +45,10 @@ _DIAG6 = np.arange(6)
 _A_PATTERN = np.zeros((8, 6))
 _A_PATTERN[_DIAG6, _DIAG6] = 1.0
 _A_PATTERN[6, 4] = _A_PATTERN[7, 5] = -1.0
+# DAQP needs H > 0. A zero weight (W_Mz = 0.01 SI at SI = 0) only ever sits on a residual that
+# its bounds fix to zero, where any weight gives the same solution.
+_H_FLOOR = 1e-9
+_DAQP_SOLVED = (1, 2)
 
 @dataclass(frozen=True, eq=False)
 class AllocatorState:
@@ -106,14 +111,14 @@ class AllocationResult:
     equality_relaxed : bool
         The mode's equalities could not be met inside the bounds; a softer form was solved.
     status : str
-        OSQP status text, 'solved (interior)' (form III solved in closed form, no bound
-        active) or 'invalid input'.
+        Solver status ('solved', OSQP's status text or 'daqp exit flag N'), 'solved (interior)'
+        (form III solved in closed form, no bound active) or 'invalid input'.
     solved : bool
-        OSQP reported 'solved'.
+        The solver reported an optimal solution.
     fallback : bool
         The QP result was not usable; equal split of F_xd clipped to the bounds was returned.
     iterations : int
-        OSQP iterations.
+        Solver iterations (ADMM or active-set).
     solve_time_s : float
         Wall time of the whole step [s].
     fz, fy : ndarray
@@ -326,7 +331,7 @@ class Allocator:
     Parameters
     ----------
     params : AllocatorParams
-        Thresholds, weights, OSQP settings and the k(alpha) fit.
+        Thresholds, weights, solver settings and the k(alpha) fit.
     vehicle : VehicleParams
         Geometry, masses, wheel radius and motor envelope (the plant's own data).
     torque_vectoring : bool
@@ -348,9 +353,23 @@ class Allocator:
                                  self.load_model.fz_static, 1.0,
                                  np.full(4, vehicle.T_max / vehicle.r_w), 1, 0.0, params,
                                  vehicle)
-        self._solver = osqp.OSQP()
-        s = params.osqp
-        self._solver.setup(
+        if params.solver == 'daqp':
+            # DAQP reads the arrays given to setup again on every update: keep them and
+            # update them in place.
+            self._dq = (np.diag(np.maximum(P.diagonal(), _H_FLOOR)), q, A, ub, lb)
+            self._daqp = daqp.Model()
+            self._daqp.setup(*self._dq, np.zeros(8, dtype=np.int32))
+            self._daqp.settings = {'primal_tol': params.daqp.primal_tol,
+                                   'iter_limit': params.daqp.iter_limit}
+        else:
+            self._qp = self._new_osqp(P, q, A, lb, ub)
+
+    def _new_osqp(self, P: np.ndarray, q: np.ndarray, A: np.ndarray, lb: np.ndarray,
+                  ub: np.ndarray):
+        """OSQP set up on the fixed sparsity pattern; returns its extension object."""
+        solver = osqp.OSQP()
+        s = self.params.osqp
+        solver.setup(
             sp.csc_matrix((P.diagonal().copy(), _DIAG6, np.arange(7)), shape=(6, 6)), q,
             sp.csc_matrix((_a_values(A), _A_ROWS, _A_INDPTR), shape=(8, 6)), lb, ub,
             verbose=False, warm_starting=True, eps_abs=s.eps_abs, eps_rel=s.eps_rel,
@@ -361,7 +380,7 @@ class Allocator:
         # The per-tick calls go to the extension object under the wrapper: the wrapper's
         # update/solve rebuild derivative caches and an info namespace (22 us against 8 us
         # direct, docs/allocator.md). osqp is pinned (requirements), so its layout is fixed.
-        self._qp = self._solver._solver
+        return solver._solver
 
     def bounds(self, fz: np.ndarray, fy: np.ndarray, omega: np.ndarray, mu: float,
                failed: np.ndarray) -> np.ndarray:
@@ -380,6 +399,17 @@ class Allocator:
         z = _interior_solution(P, A, lb, ub) if form == 3 else None
         if z is not None:
             return z, form, 'solved (interior)', True, 0
+        if self.params.solver == 'daqp':
+            H, _, A_dq, ub_dq, lb_dq = self._dq
+            np.fill_diagonal(H, np.maximum(P.diagonal(), _H_FLOOR))
+            A_dq[:], ub_dq[:], lb_dq[:] = A, ub, lb
+            self._daqp.update(H=H, A=A_dq, bupper=ub_dq, blower=lb_dq)
+            x, _, exitflag, info = self._daqp.solve()
+            z = np.asarray(x[:4])
+            solved = exitflag in _DAQP_SOLVED and bool(np.all(np.isfinite(z)))
+            return (z if solved else None, form,
+                    'solved' if solved else f'daqp exit flag {exitflag}', solved,
+                    info['iterations'])
         qp = self._qp
         # Contiguous arrays only: the extension reads the raw buffer of a strided view.
         qp.update_data_vec(None, lb, ub)

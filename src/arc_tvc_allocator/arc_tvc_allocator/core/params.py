@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
+from typing import Literal
 
 from arc_tvc_plant.core.config import load, require
 
@@ -55,6 +56,18 @@ class OsqpSettings:
 
 
 @dataclass(frozen=True)
+class DaqpSettings:
+    """DAQP settings (dual active set; deterministic by construction)."""
+
+    primal_tol: float = 1e-9          # normalized units of the rows (equalities, bounds)
+    iter_limit: int = 100             # active-set changes per tick (a 6-variable QP)
+
+    def validate(self) -> None:
+        require(self.primal_tol > 0.0, 'primal_tol', 'must be positive')
+        require(self.iter_limit > 0, 'iter_limit', 'must be positive')
+
+
+@dataclass(frozen=True)
 class AllocatorParams:
     """Mode thresholds, weights and limits of the three-mode QP allocator (docs/allocator.md)."""
 
@@ -71,7 +84,9 @@ class AllocatorParams:
     v_min: float = 1.0                # m/s, speed floor for slip angles and r_max
     mu_min: float = 0.05              # floor on the friction estimate
     fz_min: float = 50.0              # N, load floor in the workload normalization
+    solver: Literal['osqp', 'daqp'] = 'daqp'   # QP backend (docs/allocator.md, "Speed")
     osqp: OsqpSettings = field(default_factory=OsqpSettings)
+    daqp: DaqpSettings = field(default_factory=DaqpSettings)
     tire_slope: TireSlopeFit = field(default_factory=TireSlopeFit)
 
     def validate(self) -> None:

@@ -14,6 +14,10 @@ saturation_utilization: 0.95  # tire saturated when |F_y| >= 0.95 mu F_z
 v_min: 1.0                # m/s, speed floor of the slip angles and of r_max = mu g / V_x
 mu_min: 0.05              # floor on the friction estimate
 fz_min: 50.0              # N, load floor of the workload normalization (lifted wheel)
+solver: daqp              # QP backend: daqp | osqp (docs/allocator.md, "Speed")
+daqp:
+  primal_tol: 1.0e-9      # equalities and bounds (normalized rows)
+  iter_limit: 100         # active-set changes per tick
 osqp:
   eps_abs: 1.0e-5
   eps_rel: 1.0e-5

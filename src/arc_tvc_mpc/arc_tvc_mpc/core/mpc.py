@@ -1,11 +1,12 @@
 """Linear MPC of the upper level: front steer, rear camber and corrective yaw moment.
 
 Condensed QP in ``v = [w, eps]``: the blocked moves ``z`` (Delta u normalized by the rate limit
-per step) enter whitened, ``z = M w`` with ``2H = L L'`` and ``M = L^-T``, so that OSQP sees an
-identity Hessian; ``eps`` are the slacks of the soft envelope (front slip, rear slip, yaw rate,
-sideslip: one each over the horizon, the sideslip slack last). The QP is set up once per
-configuration; each tick updates only its vectors, and the values of A when the speed has moved
-by more than ``relin_speed_tol``. See docs/mpc.md and docs/tuning.md.
+per step) enter whitened, ``z = M w`` with ``2H = L L'`` and ``M = L^-T``, so that the solver
+(DAQP or OSQP, core/qp.py) sees an identity Hessian; ``eps`` are the slacks of the soft envelope
+(front slip, rear slip, yaw rate, sideslip: one each over the horizon, the sideslip slack last).
+The QP is set up once per configuration; each tick updates only its vectors, and the values of A
+when the speed has moved by more than ``relin_speed_tol`` (re-condensed from the structure of the
+augmented model, model.state_prediction). See docs/mpc.md and docs/tuning.md.
 """
 
 from __future__ import annotations
@@ -15,19 +16,18 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import osqp
 import scipy.sparse as sp
-from scipy.linalg import solve_triangular
 
 from arc_tvc_mpc.core.model import (
+    INPUTS,
     NX,
-    augment,
     blocking_matrix,
     continuous_model,
     discretize,
-    prediction_matrices,
+    state_prediction,
 )
 from arc_tvc_mpc.core.params import MpcParams
+from arc_tvc_mpc.core.qp import DaqpQp, OsqpQp, QpSolution
 from arc_tvc_mpc.core.reference import ReferencePath
 from arc_tvc_mpc.core.speed import SpeedController
 from arc_tvc_plant.core.vehicle import G, VehicleParams
@@ -96,17 +96,6 @@ def beta_bound(mode: str, mu: float, vx: float) -> float:
     raise ValueError(f'beta_bound: unknown mode {mode!r}')
 
 
-def _osqp_status(info) -> tuple[str, bool]:
-    """Map OSQP's status to (our status string, solution usable)."""
-    if info.status_val == 1:
-        return 'solved', True
-    if info.status_val == 2:
-        return 'solved_inaccurate', True
-    if info.status_val == 7:
-        return 'max_iter_fallback', False
-    return info.status.replace(' ', '_') + '_fallback', False
-
-
 class LinearMpc:
     """Condensed linear MPC on the path-frame single-track model (eqs. 14-27).
 
@@ -156,14 +145,21 @@ class LinearMpc:
         self._nv = nz + 1
         self._na = NX + nu
         self._T = blocking_matrix(p.blocks, p.Np, nu)
-        self._z_scale = np.tile(self._du_max, nb)
 
-        # Per-step weight on xi(k+i) = [e_y, e_psi, beta, r, u(k+i-1)]; eq. 22 plus r_u.
-        q_step = np.concatenate([[p.q_ey, p.q_epsi, 0.0, 0.0],
-                                 np.asarray(p.r_u)[ch] / self._u_max ** 2])
-        self._Qbar = np.tile(q_step, p.Np)
-        # Sum over the steps of a block of r_du (Delta u / du_max)^2 = len * r_du * z^2.
-        self._R = np.concatenate([length * np.asarray(p.r_du)[ch] for length in p.blocks])
+        # Cost (eq. 22 plus r_u) on xi(k+i) = [e_y, e_psi, beta, r, u(k+i-1)]: q_ey, q_epsi on
+        # the states (the rows the speed changes) and r_u on the inputs. The inputs follow
+        # u(k+i) = u_prev + U_in[i-1] z whatever the speed, so their part of the Hessian is
+        # constant, as is the sum over the steps of a block of r_du (Delta u / du_max)^2 =
+        # len * r_du * z^2.
+        self._sqrt_q = np.sqrt(np.repeat([p.q_ey, p.q_epsi], p.Np))
+        q_u = np.asarray(p.r_u)[ch] / self._u_max ** 2
+        self._U_in = (np.cumsum(self._T.reshape(p.Np, nu, nz), axis=0)
+                      * np.tile(self._du_max, nb))
+        QU = self._U_in * q_u[:, None]
+        self._H_in = (np.einsum('iuz,iuw->zw', self._U_in, QU)
+                      + np.diag(np.concatenate([length * np.asarray(p.r_du)[ch]
+                                                for length in p.blocks])))
+        self._UQ_sum = QU.sum(axis=0).T                 # (nz, nu): sum_i U_in' Q_u
 
         # Amplitude rows: u at the end of each block, normalized by u_max (u ramps inside).
         G_amp = np.zeros((nz, nz))
@@ -181,6 +177,9 @@ class LinearMpc:
         self._env_steps = [np.arange(p.envelope_start - 1, p.Np, p.envelope_stride)] * 3 + [
             np.arange(p.beta_stride - 1, p.Np, p.beta_stride)]
         self._ns = ns = len(self._env_steps)
+        self._c_u = np.zeros((ns, nu))          # envelope outputs on the inputs: -delta_f in
+        self._c_u[0, 0] = -1.0                  # alpha_f (channel 0 is in every configuration)
+        self._Se_in = [self._c_u[j] @ self._U_in[steps] for j, steps in enumerate(self._env_steps)]
         n_env = sum(steps.size for steps in self._env_steps)
         self._nv = nz + ns
         m = 2 * nz + 2 * n_env + ns
@@ -219,6 +218,9 @@ class LinearMpc:
         self._qp_vectors0 = (self._q.copy(), self._l.copy(), self._u.copy())
 
         self._step_s = np.arange(p.Np)
+        # Held (stuck) channels: index in the decision vector -> value (freeze_channel).
+        self._frozen: dict[int, float] = {}
+        self._frozen_z = np.zeros(nz, dtype=bool)
         self._linearize(max(p.u_min, path.preview(0.0).speed.item()
                             if path.has_speed else v_ref))
         self.reset()
@@ -229,41 +231,40 @@ class LinearMpc:
         """Discretize, condense and whiten at speed ``u``; refresh the values of A."""
         p = self.params
         ch = list(self.channels)
+        nz, Np = self._nz, p.Np
         A, B, E = continuous_model(self.vehicle, u)
         A_d, BE_d = discretize(A, np.column_stack([B[:, ch], E]), p.Ts)
         self._A_d, self._B_d, self._E_d = A_d, BE_d[:, :-1], BE_d[:, -1]
-        A_aug, B_aug = augment(A_d, self._B_d)
-        E_aug = np.concatenate([BE_d[:, -1], np.zeros(self.nu)])
-        S_x, S_u, S_d = prediction_matrices(A_aug, B_aug, E_aug, p.Np, self._T)
-        S_u = S_u * self._z_scale                       # columns in normalized moves z
-        QS = S_u.T * self._Qbar                         # S_u^T Qbar, (nz, Np*na)
-        H = QS @ S_u + np.diag(self._R)
+        S_x, S_u, h = state_prediction(A_d, self._B_d, self._E_d, Np, p.blocks)
+        S_u *= np.tile(self._du_max, len(p.blocks))          # columns in normalized moves z
+        # Weighted e_y, e_psi rows (2 Np, nz): H = W'W + H_in.
+        W = S_u[:2].reshape(2 * Np, nz) * self._sqrt_q[:, None]
+        H = W.T @ W + self._H_in
         # Whitening z = M w with 2H = L L', M = L^-T: the QP Hessian in w is the identity.
         L = np.linalg.cholesky(2.0 * H)
-        M = solve_triangular(L, np.eye(self._nz), lower=True).T
+        M = np.linalg.inv(L).T          # numpy, not scipy's LAPACK: see model.expm
         self._M = M
-        self._F_x = 2.0 * M.T @ (QS @ S_x)
-        self._F_d = 2.0 * M.T @ (QS @ S_d)
-        self._S_x, self._S_u, self._S_d = S_x, S_u, S_d
-        nz, na, Np = self._nz, self._na, p.Np
+        # q = 2 M' (S_u' Q (free response)): of the free e_y, e_psi and of u_prev.
+        self._G_y = 2.0 * M.T @ (W.T * self._sqrt_q)
+        self._G_u = 2.0 * M.T @ self._UQ_sum
+        self._S_x = S_x.reshape(NX * Np, self._na)
+        self._S_u, self._h = S_u, h
         self._A_dense[:nz, :nz] = M
         self._A_dense[nz:2 * nz, :nz] = self._G_amp @ M
         # Envelope outputs y = c' xi (eqs. 7-8 for the slip angles, with the steer of the
-        # step held in xi).
-        c = np.zeros((self._ns, na))
-        c[0, [2, 3, NX]] = 1.0, self.vehicle.a / u, -1.0        # alpha_f = beta + a r/u - delta
-        c[1, [2, 3]] = 1.0, -self.vehicle.b / u                # alpha_r = beta - b r/u
-        c[2, 3] = 1.0                                          # r
-        c[3, 2] = 1.0                                          # beta
-        S3 = (S_x.reshape(Np, na, na), S_u.reshape(Np, na, nz), S_d.reshape(Np, na, Np))
-        self._Se = []
+        # step held in xi): c_x on the states, c_u (delta_f, channel 0) on the inputs.
+        c_x = np.zeros((self._ns, NX))
+        c_x[0, [2, 3]] = 1.0, self.vehicle.a / u              # alpha_f = beta + a r/u - delta
+        c_x[1, [2, 3]] = 1.0, -self.vehicle.b / u             # alpha_r = beta - b r/u
+        c_x[2, 3] = 1.0                                       # r
+        c_x[3, 2] = 1.0                                       # beta
+        self._c_x = c_x
         for j, steps in enumerate(self._env_steps):
-            Se_x, Se_u, Se_d = (np.einsum('k,skn->sn', c[j], S[steps]) for S in S3)
-            self._Se.append((Se_x, Se_d))
+            Se_u = ((c_x[j] @ S_u[:, steps].reshape(NX, -1)).reshape(steps.size, nz)
+                    + self._Se_in[j])
             row, n = self._env_rows[j]
             self._A_dense[row:row + n, :nz] = Se_u @ M
-            self._A_dense[row + n:row + 2 * n, :nz] = Se_u @ M
-        self._Ax = self._A_dense[self._A_idx]
+            self._A_dense[row + n:row + 2 * n, :nz] = self._A_dense[row:row + n, :nz]
         self._u_lin = u
         self._ds = u * p.Ts
 
@@ -273,22 +274,21 @@ class LinearMpc:
         indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=shape[1]))])
         return sp.csc_matrix((data, rows, indptr), shape=shape)
 
-    def _new_solver(self) -> osqp.OSQP:
-        o = self.params.osqp
-        solver = osqp.OSQP()
-        solver.setup(self._csc(self._Px, self._P_idx, (self._nv, self._nv)), self._q,
-                     self._csc(self._Ax, self._A_idx, (self._m, self._nv)), self._l, self._u,
-                     eps_abs=o.eps_abs, eps_rel=o.eps_rel, max_iter=o.max_iter, rho=o.rho,
-                     alpha=o.alpha, adaptive_rho=1, adaptive_rho_interval=o.adaptive_rho_interval,
-                     check_termination=o.check_termination, scaling=o.scaling,
-                     polishing=o.polishing, warm_starting=True, verbose=False)
-        return solver
+    def _new_solver(self) -> OsqpQp | DaqpQp:
+        if self.params.solver == 'daqp':
+            return DaqpQp(self._Px, self._q, self._A_dense, self._l, self._u, self.params.daqp)
+        # With an envelope bound inactive the dual of its eps >= 0 is -slack_l1; starting ADMM
+        # there saves it from growing a large dual from zero.
+        y0 = np.zeros(self._m)
+        y0[-self._ns:] = -self.params.slack_l1
+        return OsqpQp(self._Px, self._q, self._A_dense, self._A_idx, self._l, self._u,
+                      self.params.osqp, y0)
 
     def _relinearize_needed(self, u: float) -> bool:
         return abs(u - self._u_lin) > self.params.relin_speed_tol
 
     def _push_matrices(self) -> None:
-        self._solver.update(Ax=self._Ax)
+        self._solver.update_matrix(self._A_dense)
 
     def qp_matrices(self) -> tuple[sp.csc_matrix, np.ndarray, sp.csc_matrix, np.ndarray,
                                    np.ndarray]:
@@ -298,8 +298,8 @@ class LinearMpc:
         ``v = [w, eps]``; the normalized blocked moves are ``z = M w`` (:attr:`whitening`).
         """
         return (self._csc(self._Px.copy(), self._P_idx, (self._nv, self._nv)), self._q.copy(),
-                self._csc(self._Ax.copy(), self._A_idx, (self._m, self._nv)), self._l.copy(),
-                self._u.copy())
+                self._csc(self._A_dense[self._A_idx], self._A_idx, (self._m, self._nv)),
+                self._l.copy(), self._u.copy())
 
     @property
     def whitening(self) -> np.ndarray:
@@ -308,24 +308,70 @@ class LinearMpc:
 
     # -- run time --------------------------------------------------------------------------
 
+    def freeze_channel(self, channel: int, value: float | None) -> None:
+        """Hold an input channel at a value (a stuck actuator), or release it.
+
+        The moves of a held channel are bounded to zero and its previous input set to
+        ``value``, by updates of the QP vectors only; the other channels keep acting. A hold
+        survives :meth:`reset` (it describes the actuator, not the controller's memory).
+
+        Parameters
+        ----------
+        channel : int
+            0 delta_f, 1 gamma_r, 2 delta_mz (the paper's numbering).
+        value : float or None
+            Held value [rad] or [N*m]; None releases the channel.
+
+        Raises
+        ------
+        ValueError
+            If the configuration has no such channel, or ``value`` is not finite.
+        """
+        if channel not in self.channels:
+            name = INPUTS[channel] if channel in range(len(INPUTS)) else str(channel)
+            raise ValueError(f'freeze_channel: configuration {self.config!r} has no channel '
+                             f'{channel} ({name})')
+        k = self.channels.index(channel)
+        if value is None:
+            self._frozen.pop(k, None)
+        else:
+            if not math.isfinite(value):
+                raise ValueError(f'freeze_channel: value of channel {channel} must be finite')
+            self._frozen[k] = float(value)
+            self._u_prev[k] = float(value)
+        self._apply_frozen_rate_rows()
+
+    def _apply_frozen_rate_rows(self) -> None:
+        """Rate rows: z in [-1, 1], or z = 0 on the moves of the held channels."""
+        nz = self._nz
+        self._frozen_z[:] = False
+        for k in self._frozen:
+            self._frozen_z[k::self.nu] = True
+        self._l[:nz] = np.where(self._frozen_z, 0.0, -1.0)
+        self._u[:nz] = np.where(self._frozen_z, 0.0, 1.0)
+
+    def _hold_frozen(self, plan: np.ndarray) -> None:
+        """Write the held values into an input plan (Np, nu) in place."""
+        for k, value in self._frozen.items():
+            plan[:, k] = value
+
     def reset(self) -> None:
-        """Forget the previous inputs, plan, path position and solver state."""
+        """Forget the previous inputs, plan, path position and solver state (not the holds)."""
         self._u_prev = np.zeros(self.nu)
+        for k, value in self._frozen.items():
+            self._u_prev[k] = value
         self._plan: np.ndarray | None = None
         self._hint: int | None = None
         self._speed_ctrl.reset()
         for vec, vec0 in zip((self._q, self._l, self._u), self._qp_vectors0):
             vec[:] = vec0
+        self._apply_frozen_rate_rows()
         self._solver = self._new_solver()
         self._cold_start()
 
     def _cold_start(self) -> None:
         """Make the next solve start cold (with the cold-start iteration budget)."""
-        # With an envelope bound inactive the dual of its eps >= 0 is -slack_l1; starting ADMM
-        # there saves it from growing a large dual from zero.
-        y0 = np.zeros(self._m)
-        y0[-self._ns:] = -self.params.slack_l1
-        self._warm = (np.zeros(self._nv), y0)
+        self._cold = True
 
     def step(self, state: MpcState, mu: float | None = None) -> MpcResult:
         """One control period.
@@ -363,46 +409,51 @@ class LinearMpc:
                              self._u_prev])
 
         nz = self._nz
-        self._q[:nz] = self._F_x @ xi + self._F_d @ kappa
+        # Free response (no moves) of the states: initial state plus the previewed curvature.
+        free = (self._S_x @ xi).reshape(NX, Np)
+        for i in range(NX):
+            free[i] += np.convolve(self._h[i], kappa)[:Np]
+        self._q[:nz] = self._G_y @ free[:2].ravel() + self._G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, self._mu, u)
         alpha_max = p.slip_max_per_mu * self._mu
         bounds = (alpha_max, alpha_max, p.yaw_rate_margin * self._mu * G / u, bmax)
-        for (row, n), (Se_x, Se_d), bound in zip(self._env_rows, self._Se, bounds):
-            c0 = Se_x @ xi + Se_d @ kappa
+        for j, ((row, n), bound) in enumerate(zip(self._env_rows, bounds)):
+            c0 = self._c_x[j] @ free[:, self._env_steps[j]] + self._c_u[j] @ self._u_prev
             self._u[row:row + n] = bound - c0
             self._l[row + n:row + 2 * n] = -bound - c0
         amp = np.tile(self._u_prev / self._u_max, len(p.blocks))
         self._l[nz:2 * nz] = -1.0 - amp
         self._u[nz:2 * nz] = 1.0 - amp
-        self._solver.update(q=self._q, l=self._l, u=self._u)
-        if self._warm is not None:
-            # First solve after reset: no plan to fall back on, so allow a cold-start budget.
-            self._solver.warm_start(x=self._warm[0], y=self._warm[1])
-            self._solver.update_settings(max_iter=p.osqp.max_iter_cold)
-            res = self._solver.solve(raise_error=False)
-            self._solver.update_settings(max_iter=p.osqp.max_iter)
-            self._warm = None
-        else:
-            res = self._solver.solve(raise_error=False)
-
-        status, ok = _osqp_status(res.info)
+        # A held channel does not move, so its amplitude rows are void (it may sit anywhere).
+        self._l[nz:2 * nz][self._frozen_z] = -_INF
+        self._u[nz:2 * nz][self._frozen_z] = _INF
+        self._solver.update_vectors(self._q, self._l, self._u)
+        # The first solve after reset has no plan to fall back on: the cold-start budget.
+        res: QpSolution = self._solver.solve(cold=self._cold)
+        self._cold = False
+        status, ok = res.status, res.ok
         v = res.x
         if ok and not np.all(np.isfinite(v)):
             status, ok = 'nonfinite_fallback', False
         if ok:
             z = self._M @ v[:nz]
+            z[self._frozen_z] = 0.0        # exactly: the solvers meet z = 0 to their tolerance
             slack = max(float(v[-1]), 0.0)
             du = (self._T @ z).reshape(Np, self.nu) * self._du_max
             plan = self._u_prev + np.cumsum(du, axis=0)
-            Xi = self._S_x @ xi + self._S_u @ z + self._S_d @ kappa
-            predicted = Xi.reshape(Np, self._na)[:, :NX]
+            # einsum, not matmul: a (400, 27) BLAS gemv is above OpenBLAS's threading threshold,
+            # and waking its threads costs milliseconds on a loaded machine (docs/mpc.md).
+            predicted = (free + np.einsum('skz,z->sk', self._S_u, z)).T
         else:
             plan = self._shifted_plan()
+            self._hold_frozen(plan)
             predicted = self._roll(xi, plan, kappa)
             slack = max(float(np.max(np.abs(predicted[self._env_steps[-1], 2]))) - bmax, 0.0)
-        # Clip the applied move onto the hard limits (OSQP meets them only to eps_abs).
+        # Clip the applied move onto the hard limits (the solvers meet them to a tolerance).
         u_cmd = np.clip(np.clip(plan[0], self._u_prev - self._du_max,
                                 self._u_prev + self._du_max), -self._u_max, self._u_max)
+        for k, value in self._frozen.items():
+            u_cmd[k] = value
         plan[0] = u_cmd
         self._plan = plan
         self._u_prev = u_cmd
@@ -417,7 +468,7 @@ class LinearMpc:
         out[list(self.channels)] = u_cmd
         return MpcResult(delta_f=float(out[0]), gamma_r=float(out[1]), delta_mz=float(out[2]),
                          fx_demand=fx, status=status, solved=ok, fallback=not ok,
-                         iterations=int(res.info.iter),
+                         iterations=res.iterations,
                          solve_time_s=time.perf_counter() - t0, slack=slack,
                          beta_bound=bmax, e_y=proj.e_y, e_psi=proj.e_psi,
                          predicted=predicted, predicted_xy=predicted_xy)

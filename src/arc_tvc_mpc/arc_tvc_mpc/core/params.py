@@ -42,6 +42,21 @@ class OsqpParams:
 
 
 @dataclass(frozen=True)
+class DaqpParams:
+    """DAQP settings: primal feasibility tolerance and active-set iteration limits."""
+
+    primal_tol: float = 1e-6
+    iter_limit: int = 200
+    iter_limit_cold: int = 2000
+
+    def validate(self) -> None:
+        require(self.primal_tol > 0.0, 'primal_tol', 'must be positive')
+        require(self.iter_limit >= 1, 'iter_limit', 'must be >= 1')
+        require(self.iter_limit_cold >= self.iter_limit, 'iter_limit_cold',
+                'must be >= iter_limit')
+
+
+@dataclass(frozen=True)
 class SpeedParams:
     """PI speed controller producing the longitudinal force demand F_xd."""
 
@@ -86,7 +101,9 @@ class MpcParams:
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
     project_window: float = 30.0
+    solver: Literal['osqp', 'daqp'] = 'daqp'
     osqp: OsqpParams = field(default_factory=OsqpParams)
+    daqp: DaqpParams = field(default_factory=DaqpParams)
     speed: SpeedParams = field(default_factory=SpeedParams)
 
     @property

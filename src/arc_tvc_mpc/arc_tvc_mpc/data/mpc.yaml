@@ -19,6 +19,7 @@ mz_rate_max: 40000.0    # N*m/s, corrective yaw moment rate
 u_min: 2.0              # m/s, floor of the model speed (A has 1/u)
 relin_speed_tol: 0.2    # m/s, re-linearize when the speed moved more than this
 project_window: 30.0    # m, local search half-width of the path projection
+solver: daqp            # QP backend: daqp | osqp (docs/mpc.md: measured comparison)
 osqp:
   eps_abs: 1.0e-3
   eps_rel: 1.0e-3
@@ -30,6 +31,10 @@ osqp:
   check_termination: 5
   scaling: 10
   polishing: false
+daqp:
+  primal_tol: 1.0e-6      # constraint violation accepted by the active-set solver
+  iter_limit: 200         # per tick (active-set changes)
+  iter_limit_cold: 2000   # first solve after reset
 speed:
   kp: 1.0               # 1/s
   ki: 0.2               # 1/s^2

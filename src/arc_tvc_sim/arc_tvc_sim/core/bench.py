@@ -25,13 +25,13 @@ from arc_tvc_allocator.core.allocator import Allocator, AllocatorState, build_qp
 from arc_tvc_allocator.core.params import load_allocator_params
 from arc_tvc_mpc.core.linear_sim import LinearBicycle
 from arc_tvc_mpc.core.mpc import LinearMpc
-from arc_tvc_mpc.core.params import load_mpc_params
+from arc_tvc_mpc.core.params import MpcParams, load_mpc_params
 from arc_tvc_mpc.core.reference import dlc_lateral, dlc_path
 from arc_tvc_plant.core import dynamics
 from arc_tvc_plant.core.params import load_plant_params
 from arc_tvc_plant.core.plant import Plant
 from arc_tvc_plant.core.vehicle import VehicleParams, load_vehicle
-from arc_tvc_sim.core.harness import run_closed_loop
+from arc_tvc_sim.core.harness import build_stack, run_closed_loop
 from arc_tvc_sim.core.scenario import load_scenario
 
 
@@ -52,17 +52,38 @@ class RelinMpc(LinearMpc):
 
 
 class NaiveMpc(RelinMpc):
-    """Rebuilds the whole QP and a fresh OSQP solver at every step (the naive baseline)."""
+    """Rebuilds the whole QP and a fresh OSQP solver at every step (the naive baseline).
+
+    Always OSQP (the solver issue 4 names), whatever the shipped backend: the baseline stays
+    the same when the tuned controller changes its solver.
+    """
+
+    def __init__(self, params: MpcParams, *args, **kwargs) -> None:
+        super().__init__(dataclasses.replace(params, solver='osqp'), *args, **kwargs)
 
     def _push_matrices(self) -> None:
         self._solver = self._new_solver()
         self._cold_start()
 
 
+def _mpc_params(horizon_factor: int = 1, solver: str | None = None) -> MpcParams:
+    """Shipped MPC parameters, horizon and blocks scaled, optionally another QP backend."""
+    params = load_mpc_params()
+    if solver is not None:
+        params = dataclasses.replace(params, solver=solver)
+    if horizon_factor != 1:
+        params = dataclasses.replace(params, Np=params.Np * horizon_factor,
+                                     blocks=tuple(b * horizon_factor for b in params.blocks))
+    return params
+
+
 def mpc_step_times(config: str, variant: type[LinearMpc] = LinearMpc, horizon_factor: int = 1,
                    speed_kmh: float = 140.0, mu: float = 0.85, skip: int = 10,
-                   length: float = 260.0) -> dict[str, float]:
+                   length: float = 260.0, solver: str | None = None) -> dict[str, float]:
     """Per-step time of the MPC over a DLC, closed loop on its own linear model.
+
+    At constant speed: the controller never re-linearizes (see :func:`closed_loop_step_times`
+    for the loop with the plant, where it does).
 
     Parameters
     ----------
@@ -78,11 +99,10 @@ def mpc_step_times(config: str, variant: type[LinearMpc] = LinearMpc, horizon_fa
         First steps excluded from the statistics.
     length : float
         Distance driven [m].
+    solver : str, optional
+        QP backend ('osqp' or 'daqp'); default the shipped one.
     """
-    params = load_mpc_params()
-    if horizon_factor != 1:
-        params = dataclasses.replace(params, Np=params.Np * horizon_factor,
-                                     blocks=tuple(b * horizon_factor for b in params.blocks))
+    params = _mpc_params(horizon_factor, solver)
     vehicle = load_vehicle()
     speed = speed_kmh / 3.6
     mpc = variant(params, vehicle, config, dlc_path(speed=speed), mu=mu)
@@ -98,6 +118,53 @@ def mpc_step_times(config: str, variant: type[LinearMpc] = LinearMpc, horizon_fa
     out['period_ms'] = params.Ts * 1e3
     out['max_pct_of_period'] = out['max_ms'] / out['period_ms'] * 100.0
     return out
+
+
+def closed_loop_step_times(config: str = 'afs_tvc_ac', scenario: str = 'dlc_140_dry',
+                           solver: str | None = None, skip: int = 10) -> dict[str, dict]:
+    """Per-step times of MPC and allocator in the in-process closed loop with the plant.
+
+    The honest figure: the nonlinear plant slows down in the manoeuvre, so the MPC
+    re-linearizes (``relin_speed_tol``) and the QPs meet the states the plant produces. Wall
+    times are the controllers' own ``solve_time_s`` as the harness logs them (mpc_time,
+    alloc_time); beside them the thread CPU time of each ``step`` call, which a busy machine's
+    preemption does not inflate. The first ``skip`` MPC steps (and the allocator ticks over
+    them) are excluded.
+
+    Returns
+    -------
+    dict
+        ``mpc`` and ``allocator``: :func:`stats_ms` of the wall time (``mpc`` with
+        ``fallbacks``); ``mpc_cpu``, ``allocator_cpu``: of the CPU time; ``loop``: wall time
+        [s] and real-time factor of the run.
+    """
+    sc = load_scenario(scenario)
+    stack = build_stack(sc, config, mpc_params=_mpc_params(solver=solver))
+    cpu = {'mpc': [], 'allocator': []}
+    for name, obj in (('mpc', stack.mpc), ('allocator', stack.allocator)):
+        obj.step = _cpu_timed(obj.step, cpu[name])
+    result = run_closed_loop(sc, config, stack=stack)
+    log = result.log
+    ran = np.flatnonzero(np.isfinite(log['mpc_time']))
+    mpc = stats_ms(log['mpc_time'][ran[skip:]])
+    mpc['fallbacks'] = int(np.sum(log['mpc_fallback'][ran]))
+    mpc['period_ms'] = stack.mpc.params.Ts * 1e3
+    mpc['max_pct_of_period'] = mpc['max_ms'] / mpc['period_ms'] * 100.0
+    return {'mpc': mpc, 'allocator': stats_ms(log['alloc_time'][ran[skip]:]),
+            'mpc_cpu': stats_ms(cpu['mpc'][skip:]),
+            'allocator_cpu': stats_ms(cpu['allocator'][ran[skip]:]),
+            'loop': {'wall_s': result.wall_time, 'sim_s': sc.duration,
+                     'real_time_factor': sc.duration / result.wall_time}}
+
+
+def _cpu_timed(step, times: list[float]):
+    """``step`` wrapped to append its thread CPU time [s] to ``times`` on every call."""
+    def timed(*args, **kwargs):
+        t0 = time.thread_time()
+        out = step(*args, **kwargs)
+        times.append(time.thread_time() - t0)
+        return out
+    return timed
 
 
 # -- lower level -----------------------------------------------------------------------------
@@ -141,14 +208,18 @@ def allocator_sequence() -> list[tuple[float, float, AllocatorState]]:
             + dlc_states(vehicle, 60.0 / 3.6, 0.5, 3.0))
 
 
-def allocator_step_times(repeats: int = 20, baseline: bool = False) -> dict[str, dict]:
+def allocator_step_times(repeats: int = 20, baseline: bool = False,
+                         solver: str | None = None) -> dict[str, dict]:
     """Per-step time of the allocator per mode (and over all steps).
 
     With ``baseline`` each step builds the same QP and solves it with a new OSQP instance
-    (setup + solve every step, no warm start): the rebuild-every-step baseline.
+    (setup + solve every step, no warm start): the rebuild-every-step baseline. ``solver``
+    selects the allocator's QP backend ('daqp' or 'osqp'; default the shipped one).
     """
     vehicle = load_vehicle()
     params = load_allocator_params()
+    if solver is not None:
+        params = dataclasses.replace(params, solver=solver)
     allocator = Allocator(params, vehicle)
     sequence = allocator_sequence()
     times, modes = [], []
