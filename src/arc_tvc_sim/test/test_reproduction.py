@@ -19,6 +19,8 @@ def kpis():
     out = {}
     for name in scenario_names():
         scenario = load_scenario(name)
+        if scenario.faults.any:    # the paper's findings are about the nominal vehicle
+            continue
         for config in CONFIGS:
             result = run_closed_loop(scenario, config)
             out[name, config] = (compute_kpis(result.log, scenario, config, result.path,

@@ -54,14 +54,15 @@ def _convert(value: Any, hint: Any, source: str, key: str) -> Any:
         args = typing.get_args(hint)
         if value is None and type(None) in args:
             return None
-        errors = []
-        for arg in args:
-            if arg is type(None):
-                continue
+        options = [arg for arg in args if arg is not type(None)]
+        if len(options) == 1:
+            # 'X | None': X's own error names the inner key (e.g. an unknown sub-key).
+            return _convert(value, options[0], source, key)
+        for arg in options:
             try:
                 return _convert(value, arg, source, key)
-            except ConfigError as exc:
-                errors.append(str(exc))
+            except ConfigError:
+                pass
         raise ConfigError(source, key, f'expected {hint}, got {value!r}')
     if dataclasses.is_dataclass(hint):
         if not isinstance(value, dict):

@@ -290,6 +290,35 @@ def evaluate(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np
     aux[AUX_MISC, MISC_AY] = ay
 
 
+# Layout of the packed road friction vector read by contact_mu (filled by faults.RoadFriction).
+R_MU, R_STEP_X, R_STEP_MU, R_SPLIT_X0, R_SPLIT_X1, R_MU_LEFT, R_MU_RIGHT = range(7)
+N_ROAD = 7
+
+
+@numba.njit(cache=True)
+def contact_mu(x: np.ndarray, P: np.ndarray, road: np.ndarray, line_x: np.ndarray,
+               line_y: np.ndarray, mu: np.ndarray) -> None:
+    """Road friction under each wheel's contact point, written into ``mu`` (4,).
+
+    The contact points are the wheel positions of the chassis (a, -b, +-tw/2) at the pose of
+    ``x``. Base friction ``road[R_MU]``; from ground X >= ``road[R_STEP_X]`` on the step's value;
+    inside ``road[R_SPLIT_X0] <= X <= road[R_SPLIT_X1]`` the split section's value left or right
+    of the line ``Y = interp(X, line_x, line_y)`` (on the line: left). The split section wins
+    over the step where both apply. Absent parts carry +inf / -inf bounds and never match.
+    """
+    a, b, tw = P[P_A], P[P_B], P[P_TW]
+    cpsi, spsi = np.cos(x[IX_PSI]), np.sin(x[IX_PSI])
+    for i in range(4):
+        xi = a if i < 2 else -b
+        yi = 0.5 * tw if i % 2 == 0 else -0.5 * tw
+        gx = x[IX_X] + xi * cpsi - yi * spsi
+        gy = x[IX_Y] + xi * spsi + yi * cpsi
+        m = road[R_STEP_MU] if gx >= road[R_STEP_X] else road[R_MU]
+        if road[R_SPLIT_X0] <= gx <= road[R_SPLIT_X1]:
+            m = road[R_MU_LEFT] if gy >= np.interp(gx, line_x, line_y) else road[R_MU_RIGHT]
+        mu[i] = m
+
+
 @numba.njit(cache=True)
 def deriv(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray,
           mu: np.ndarray) -> np.ndarray:

@@ -2,7 +2,9 @@
 
 ``Plant`` holds the state, the road friction per wheel and the last input; ``step(u)`` advances
 exactly one ``dt`` with ``u`` held. ``measure()`` returns what a car's sensors give the
-controllers, ``truth()`` the internal quantities for logging and KPIs.
+controllers, ``truth()`` the internal quantities for logging and KPIs. Optionally the friction
+follows the wheels over a road map (``set_road``) and actuator faults act at their times
+(``set_faults``); docs/faults.md.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ from arc_tvc_plant.core.dynamics import (
     IX_PHI_DOT,
     IX_PSI,
     IX_R,
+    IX_TORQUE,
     IX_VX,
     IX_VY,
     IX_X,
@@ -46,6 +49,7 @@ from arc_tvc_plant.core.dynamics import (
     evaluate,
     rk4_step,
 )
+from arc_tvc_plant.core.faults import T_TOL, Faults, RoadFriction
 from arc_tvc_plant.core.params import PlantParams, pack_plant
 
 
@@ -157,6 +161,8 @@ class Plant:
         self._x = np.zeros(NX)
         self._u = np.zeros(NU)
         self._k = 0
+        self._road: RoadFriction | None = None
+        self._faults = Faults()
         self.reset(0.0)
 
     def reset(self, vx0: float, x0: float = 0.0, y0: float = 0.0, psi0: float = 0.0) -> None:
@@ -171,6 +177,9 @@ class Plant:
         self._x = x
         self._u = np.zeros(NU)
         self._k = 0
+        self._arm_faults()
+        if self._road is not None:
+            self._road.under_wheels(self._x, self._P, self._mu)
         for _ in range(3):  # fixed point: loads consistent with the coasting deceleration
             aux = self._evaluate()[1]
             self._x[IX_AX_LOAD] = aux[AUX_MISC, MISC_AX]
@@ -179,6 +188,35 @@ class Plant:
     def set_mu(self, mu: float | np.ndarray) -> None:
         """Set the road friction: a scalar, or one coefficient per wheel (FL, FR, RL, RR)."""
         self._mu = as_mu(mu)
+
+    def set_road(self, road: RoadFriction | None) -> None:
+        """Friction from a road map, under each wheel's contact point (None: back to uniform).
+
+        The coefficients are evaluated at the pose that starts every step and held over it
+        (RK4 sees no discontinuity inside a step); :attr:`mu` shows the current ones.
+        """
+        self._road = road
+        if road is not None:
+            road.under_wheels(self._x, self._P, self._mu)
+
+    def set_faults(self, faults: Faults) -> None:
+        """Actuator faults applied physically when the simulated time reaches them.
+
+        A failed motor's torque is zero from then on (command ignored, actual torque set to 0);
+        a stuck camber actuator holds the angle it has at the fault time. A fault acts at the
+        first step boundary at or after its time, so the state at that time already shows it
+        (and faults due at the current time act at once). Road friction changes are not read
+        here (:meth:`set_road`). The schedule survives :meth:`reset` and restarts with it.
+        """
+        self._faults = faults
+        self._arm_faults()
+
+    def _arm_faults(self) -> None:
+        self._pending = self._faults.actuator_events()
+        self._failed_idx: list[int] = []
+        self._gamma_hold: float | None = None
+        self._faulty = False
+        self._apply_due_faults()
 
     @property
     def mu(self) -> np.ndarray:
@@ -201,8 +239,46 @@ class Plant:
         if u.shape != (NU,) or not np.all(np.isfinite(u)):
             raise ValueError(f'u: expected 6 finite values, got {u!r}')
         self._u = u.copy()
+        if self._faulty:
+            for i in self._failed_idx:
+                self._u[2 + i] = 0.0
+            if self._gamma_hold is not None:
+                self._u[1] = self._gamma_hold
         self._x = rk4_step(self._x, self._u, self._P, self._TP, self._mu, self.dt)
+        if self._faulty:
+            # Pinned, not left to the lags: zero torque and the held angle stay exact.
+            for i in self._failed_idx:
+                self._x[IX_TORQUE + i] = 0.0
+            if self._gamma_hold is not None:
+                self._x[IX_GAMMA] = self._gamma_hold
+        if self._road is not None:
+            # For the next step, and so that measure()/truth() see the friction of this pose.
+            self._road.under_wheels(self._x, self._P, self._mu)
         self._k += 1
+        if self._pending and self.t >= self._pending[0][0] - T_TOL:
+            self._apply_due_faults()
+
+    def _apply_due_faults(self) -> None:
+        while self._pending and self.t >= self._pending[0][0] - T_TOL:
+            _, kind, wheel = self._pending.pop(0)
+            if kind == 'motor_failure':
+                self._failed_idx.append(wheel)
+                self._x[IX_TORQUE + wheel] = 0.0
+            else:
+                self._gamma_hold = float(self._x[IX_GAMMA])
+            self._faulty = True
+
+    @property
+    def failed_motors(self) -> np.ndarray:
+        """Motors failed so far, bool (4,)."""
+        out = np.zeros(4, dtype=bool)
+        out[self._failed_idx] = True
+        return out
+
+    @property
+    def camber_hold(self) -> float | None:
+        """Angle [rad] the stuck camber actuator holds, or None while it works."""
+        return self._gamma_hold
 
     def _evaluate(self) -> tuple[np.ndarray, np.ndarray]:
         dx = np.empty(NX)

@@ -1,6 +1,8 @@
 """Runs of scenarios x configurations with KPIs, figures and a report next to the paper's.
 
-Used by ``scripts/simulate`` (one run) and ``scripts/compare`` (the four configurations).
+Used by ``scripts/simulate`` (one run) and ``scripts/compare`` (the four configurations). A
+scenario with faults is also run without them (its nominal twin, ``OUT/<scenario>/nominal/``)
+unless the caller opts out, and the report sets the two side by side (docs/faults.md).
 """
 
 from __future__ import annotations
@@ -12,14 +14,18 @@ from pathlib import Path
 
 import numpy as np
 
+from arc_tvc_plant.core.params import load_plant_params, pack_plant
 from arc_tvc_plant.core.vehicle import G, load_vehicle
-from arc_tvc_sim.core.harness import RunResult, reference_path, run_closed_loop
+from arc_tvc_sim.core.harness import RunResult, reference_path, road_friction, run_closed_loop
 from arc_tvc_sim.core.kpis import compute_kpis
 from arc_tvc_sim.core.report import (
     figure_allocator,
+    figure_faults,
     figure_states,
     figure_tracking,
     improvement,
+    nominal_table,
+    robustness_lines,
     table2,
     table3,
     write_json,
@@ -49,15 +55,17 @@ def save_run(result: RunResult, out_dir: Path, backend: str = 'inprocess') -> di
 def run_configs(scenario: Scenario, configs: tuple[str, ...], out_dir: Path,
                 progress: Callable[[str], None] = print,
                 backend: Callable[[Scenario, str, Path], RunResult] | None = None,
-                backend_name: str = 'inprocess') -> tuple[dict, dict]:
+                backend_name: str = 'inprocess', label: str = '') -> tuple[dict, dict]:
     """Run ``scenario`` with each configuration; return (kpis, logs) keyed by config.
 
     ``backend(scenario, config, run_dir)`` runs one case (default: the in-process harness).
+    Results go to ``out_dir/<scenario>/[<label>/]<config>/`` (label e.g. 'nominal').
     """
     kpis, logs = {}, {}
+    tag = f'{scenario.name}{" " + label if label else ""}'
     for i, config in enumerate(configs):
         start = time.perf_counter()
-        run_dir = out_dir / scenario.name / config
+        run_dir = out_dir / scenario.name / label / config
         if backend is None:
             result = run_closed_loop(scenario, config)
         else:
@@ -65,7 +73,7 @@ def run_configs(scenario: Scenario, configs: tuple[str, ...], out_dir: Path,
         kpis[config] = save_run(result, run_dir, backend_name)
         logs[config] = result.log
         k = kpis[config]
-        progress(f'[{i + 1}/{len(configs)}] {scenario.name} {CONFIG_LABELS[config]:<11} '
+        progress(f'[{i + 1}/{len(configs)}] {tag} {CONFIG_LABELS[config]:<11} '
                  f'e_Y rms {k["e_y_rms_m"]:.3f} m, max {k["e_y_max_m"]:.3f} m, '
                  f'beta max {k["beta_max_deg"]:.2f} deg, spin-out {k["spin_out"]}, '
                  f'{time.perf_counter() - start:.2f} s')
@@ -75,17 +83,20 @@ def run_configs(scenario: Scenario, configs: tuple[str, ...], out_dir: Path,
 def _evidence(scenario: Scenario, kpis: dict, logs: dict) -> list[str]:
     """Physical figures that explain the results: saturation and camber authority."""
     vehicle = scenario.vehicle(load_vehicle())
+    road = road_friction(scenario, reference_path(scenario))
+    P = pack_plant(load_plant_params())[0]
     lines = []
     for config, log in logs.items():
         lo, hi = scenario.kpi_window_x
         w = (log['x'] >= lo) & (log['x'] <= hi)
-        util = np.hypot(log['fx'][w], log['fy'][w]) / (scenario.mu * log['fz'][w])
+        mu = road.along(log['x'][w], log['y'][w], log['psi'][w], P)
+        util = np.hypot(log['fx'][w], log['fy'][w]) / (mu * log['fz'][w])
         front = np.max(util[:, :2]) if w.any() else float('nan')
         rear = np.max(util[:, 2:]) if w.any() else float('nan')
         sat = 100.0 * np.mean(np.any(log['saturated'][w], axis=1)) if w.any() else float('nan')
         lines.append(f'- {CONFIG_LABELS[config]}: peak friction use front {front:.2f}, rear '
-                     f'{rear:.2f} (|F|/(mu F_z), plant truth); allocator saturation flag set '
-                     f'on {sat:.0f} % of the window; mode shares I/II/III '
+                     f'{rear:.2f} (|F|/(mu F_z), plant truth, mu under each wheel); allocator '
+                     f'saturation flag set on {sat:.0f} % of the window; mode shares I/II/III '
                      + '/'.join(f'{kpis[config]["mode_share_pct"][m]:.0f}' for m in '123')
                      + ' %.')
     kappa = np.max(np.abs(reference_path(scenario).preview(
@@ -102,12 +113,15 @@ def _evidence(scenario: Scenario, kpis: dict, logs: dict) -> list[str]:
                  f'{math.degrees(vehicle.gamma_max):.1f} deg = {thrust:.0f} N of rear lateral '
                  f'force, {100 * thrust / demand:.1f} % of the m a_y = {demand:.0f} N the '
                  'manoeuvre needs at its peak.')
+    omega = scenario.speed / vehicle.r_w
+    rpm = omega * 30 / math.pi
     lines.append(f'- Yaw moment authority below base speed: {vehicle.mz_max:.0f} N*m; at '
-                 f'{scenario.speed_kmh:.0f} km/h the motors run above base speed '
-                 f'({scenario.speed / vehicle.r_w * 30 / math.pi:.0f} rpm > '
-                 f'{vehicle.omega_base_rpm:.0f} rpm) and give '
-                 f'{vehicle.T_max * vehicle.omega_base / (scenario.speed / vehicle.r_w):.0f} '
-                 'N*m each.')
+                 f'{scenario.speed_kmh:.0f} km/h the motors run '
+                 + (f'above base speed ({rpm:.0f} rpm > {vehicle.omega_base_rpm:.0f} rpm) and '
+                    f'give {vehicle.T_max * vehicle.omega_base / omega:.0f} N*m each.'
+                    if omega > vehicle.omega_base else
+                    f'below base speed ({rpm:.0f} rpm <= {vehicle.omega_base_rpm:.0f} rpm) and '
+                    f'give their full {vehicle.T_max:.0f} N*m each.'))
     return lines
 
 
@@ -140,9 +154,30 @@ def _claims(scenario: Scenario, kpis: dict) -> list[str]:
     return out
 
 
+def run_nominal_twins(results: dict[str, tuple[Scenario, dict, dict]], out_dir: Path,
+                      progress: Callable[[str], None] = print,
+                      backend: Callable[[Scenario, str, Path], RunResult] | None = None,
+                      backend_name: str = 'inprocess') -> dict[str, tuple[dict, dict]]:
+    """The nominal twin of every scenario with faults in ``results``, same configurations.
+
+    Returns (kpis, logs) keyed by config, per scenario name, for :func:`write_report`.
+    """
+    out = {}
+    for name, (scenario, kpis, _) in results.items():
+        if scenario.faults.any:
+            out[name] = run_configs(scenario.nominal(), tuple(kpis), out_dir, progress, backend,
+                                    backend_name, label='nominal')
+    return out
+
+
 def write_report(out_dir: Path, results: dict[str, tuple[Scenario, dict, dict]],
-                 backend: str = 'inprocess') -> Path:
-    """``report.md`` with Tables 2/3, claims, evidence and figures for each scenario."""
+                 backend: str = 'inprocess',
+                 nominal: dict[str, tuple[dict, dict]] | None = None) -> Path:
+    """``report.md`` with Tables 2/3, claims, evidence and figures for each scenario.
+
+    ``nominal`` (from :func:`run_nominal_twins`) adds, for each scenario with faults, the fault
+    run against the nominal run: a KPI table and a figure.
+    """
     fig_dir = out_dir / 'figures'
     fig_dir.mkdir(parents=True, exist_ok=True)
     lines = ['# arc-tvc: reproduction of the paper', '',
@@ -158,6 +193,27 @@ def write_report(out_dir: Path, results: dict[str, tuple[Scenario, dict, dict]],
         claims = _claims(scenario, kpis)
         if claims:
             lines += ["### The paper's claims in our runs", ''] + claims + ['']
+        lines += ['### Faults, fallbacks, rejected inputs, solver failures', '']
+        lines += robustness_lines(kpis) + ['']
+        if nominal is not None and name in nominal:
+            nom_kpis, nom_logs = nominal[name]
+            lines += ['### Fault run against the nominal run', '',
+                      'The same scenario and configuration without its faults '
+                      f'(`{name}/nominal/`); change = (fault - nominal) / |nominal|.', '',
+                      nominal_table(kpis, nom_kpis), '']
+            for config in (c for c in CONFIGS if c in logs and c in nom_logs):
+                label = CONFIG_LABELS[config]
+                fig = figure_tracking({f'{label} fault': logs[config],
+                                       f'{label} nominal': nom_logs[config]},
+                                      reference_path(scenario),
+                                      fig_dir / f'{name}_{config}_vs_nominal_tracking.png')
+                lines += [f'![{label}: fault against nominal, trajectory](figures/{fig.name})',
+                          '']
+                fig = figure_faults(logs[config], nom_logs[config], kpis[config]['faults'],
+                                    fig_dir / f'{name}_{config}_vs_nominal_faults.png',
+                                    f'{name}: {label}, fault (solid) against nominal (dashed)')
+                lines += [f'![{label}: fault against nominal, actuators](figures/{fig.name})',
+                          '']
         lines += ['### Evidence', ''] + _evidence(scenario, kpis, logs) + ['']
         fig = figure_tracking(logs, reference_path(scenario), fig_dir / f'{name}_tracking.png')
         lines += [f'![trajectory and lateral error](figures/{fig.name})', '']

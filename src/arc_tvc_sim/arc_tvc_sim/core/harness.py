@@ -7,6 +7,10 @@ number for number. One lockstep tick is one allocator period; at tick k (t_k = k
 2. every ``ticks_per_mpc`` ticks the MPC steps on that measurement (its outputs are held);
 3. the allocator steps on the same measurement with the held yaw-moment and force demand;
 4. the plant integrates ``steps_per_tick`` steps with steer, camber and torques held.
+
+A scenario's faults (docs/faults.md) act in the plant at their times; the controllers learn of
+the actuator faults through a :class:`~arc_tvc_plant.core.faults.FaultManager` (the MPC before
+its step, the allocator on each tick) and keep the scenario's ``mu`` as their friction estimate.
 """
 
 from __future__ import annotations
@@ -26,10 +30,14 @@ from arc_tvc_mpc.core.mpc import LinearMpc, MpcResult, MpcState
 from arc_tvc_mpc.core.params import MpcParams, load_mpc_params
 from arc_tvc_mpc.core.reference import ReferencePath, dlc_path
 from arc_tvc_plant.core.config import ConfigError
+from arc_tvc_plant.core.faults import FaultManager, RoadFriction
 from arc_tvc_plant.core.params import PlantParams, load_plant_params
 from arc_tvc_plant.core.plant import Measurement, Plant, Truth
 from arc_tvc_sim.core.log import empty_log
 from arc_tvc_sim.core.scenario import Scenario, check_config
+
+CAMBER = 1
+"""MPC input channel of the rear camber (LinearMpc.freeze_channel numbering)."""
 
 
 @dataclass(frozen=True)
@@ -75,6 +83,31 @@ def reference_path(scenario: Scenario, base_dir: Path | None = None) -> Referenc
     return ReferencePath(x, y, v)
 
 
+def road_friction(scenario: Scenario, path: ReferencePath) -> RoadFriction:
+    """The scenario's road: its ``mu``, mu step and split section (split line: the path)."""
+    split = scenario.faults.split_mu
+    if split is None:
+        return RoadFriction(scenario.mu, scenario.faults)
+    ref = path.preview(path.s)
+    # The centreline over the section, with a margin so that its samples cover both ends.
+    keep = (ref.x >= split.x[0] - 5.0) & (ref.x <= split.x[1] + 5.0)
+    line_x, line_y = ref.x[keep], ref.y[keep]
+    try:
+        return RoadFriction(scenario.mu, scenario.faults, line_x, line_y)
+    except ValueError as exc:
+        raise ConfigError(scenario.name, 'faults.split_mu.x',
+                          'the path must run forward in X over the section (the split line '
+                          'is its centreline)') from exc
+
+
+def check_scenario(scenario: Scenario) -> None:
+    """Raise ConfigError if a run of ``scenario`` cannot be built (path file, split line).
+
+    The commands call it after loading, so that they fail before anything runs.
+    """
+    road_friction(scenario, reference_path(scenario))
+
+
 def build_stack(scenario: Scenario, config: str, *, plant_params: PlantParams | None = None,
                 mpc_params: MpcParams | None = None,
                 allocator_params: AllocatorParams | None = None) -> Stack:
@@ -88,6 +121,9 @@ def build_stack(scenario: Scenario, config: str, *, plant_params: PlantParams | 
     path = reference_path(scenario)
     plant = Plant(plant_params, dt=1.0 / scenario.rates.plant_hz, mu=scenario.mu)
     plant.reset(scenario.speed, scenario.initial.x, scenario.initial.y, scenario.initial.psi)
+    if scenario.faults.road_changes:
+        plant.set_road(road_friction(scenario, path))
+    plant.set_faults(scenario.faults)
     mpc = LinearMpc(mpc_params, vehicle, config, path)
     allocator = Allocator(allocator_params or load_allocator_params(), vehicle,
                           torque_vectoring='tvc' in config)
@@ -159,14 +195,19 @@ def run_closed_loop(scenario: Scenario, config: str, *, stack: Stack | None = No
     n_ticks = round(scenario.duration * rates.allocator_hz)
     log = empty_log(n_ticks)
     plant, mpc, allocator = stack.plant, stack.mpc, stack.allocator
+    faults = FaultManager(scenario.faults)
     cmd = None
     start = time.perf_counter()
     for k in range(n_ticks):
         m = plant.measure()
         mpc_ran = k % rates.ticks_per_mpc == 0
         if mpc_ran:
+            hold = faults.camber_hold(m.t, m.gamma)
+            if hold is not None and CAMBER in mpc.channels:
+                mpc.freeze_channel(CAMBER, hold)
             cmd = mpc.step(mpc_state(m), mu=scenario.mu)
-        alloc = allocator.step(cmd.delta_mz, cmd.fx_demand, allocator_state(m, scenario.mu))
+        alloc = allocator.step(cmd.delta_mz, cmd.fx_demand, allocator_state(m, scenario.mu),
+                               failed=faults.failed_motors(m.t))
         record_row(log, k, m, plant.truth(), cmd, mpc_ran, alloc)
         u = plant_input(cmd, alloc)
         for _ in range(rates.steps_per_tick):

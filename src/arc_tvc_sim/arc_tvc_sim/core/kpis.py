@@ -13,6 +13,10 @@ format of :mod:`arc_tvc_sim.core.log`. Definitions (docs/reproduction.md):
 - ``cones_hit``: ISO 3888-1 cones touched by the vehicle footprint; ``gates_passed``: gated
   sections (of 3) the footprint stayed inside (:mod:`.iso3888`); both None (null) on paths
   other than the DLC.
+- ``faults``: what the scenario injected and when (:func:`fault_events`); ``fallbacks``: per
+  controller, how often it entered its fallback and for how long (:func:`fallbacks`);
+  ``rejected_inputs``: rejected input messages per node and reason, {} here (the in-process
+  harness has no messages; a bag's /diagnostics fill it, docs/faults.md).
 """
 
 from __future__ import annotations
@@ -88,6 +92,62 @@ def exec_time(times: np.ndarray, period: float) -> dict[str, float]:
             'max_pct_of_period': float(t.max() / period * 100)}
 
 
+def _first_time(t: np.ndarray, reached: np.ndarray) -> float | None:
+    """Time of the first tick where ``reached`` holds, or None."""
+    idx = np.flatnonzero(reached)
+    return float(t[idx[0]]) if idx.size else None
+
+
+def fault_events(log: dict[str, np.ndarray], scenario: Scenario,
+                 vehicle: VehicleParams) -> list[dict]:
+    """What the scenario injected and when, one dict per event (the ``faults`` KPI).
+
+    Keys: ``type``; ``t_s`` (actuator faults: the scheduled time; friction changes: the first
+    tick at which the front axle reaches the change, None if never); ``told_controllers``
+    (actuator faults are reported by the fault manager, friction changes are not); and per type
+    ``wheel``, ``angle_rad`` (the held camber angle, measured at ``t_s``), ``x_m``, ``mu`` or
+    ``mu_left``/``mu_right`` and ``t_end_s`` (rear axle past the split section).
+    """
+    faults = scenario.faults
+    t = log['t']
+    front = log['x'] + vehicle.a * np.cos(log['psi'])
+    rear = log['x'] - vehicle.b * np.cos(log['psi'])
+    out = [{'type': 'motor_failure', 'wheel': f.wheel, 't_s': f.t, 'told_controllers': True}
+           for f in faults.motor_failures]
+    if faults.camber_stuck is not None:
+        t_f = faults.camber_stuck.t
+        at = np.flatnonzero(t >= t_f - 1e-9)
+        out.append({'type': 'camber_stuck', 't_s': t_f,
+                    'angle_rad': float(log['gamma'][at[0]]) if at.size else None,
+                    'told_controllers': True})
+    if faults.mu_step is not None:
+        step = faults.mu_step
+        out.append({'type': 'mu_step', 'x_m': step.x, 'mu': step.mu,
+                    't_s': _first_time(t, front >= step.x), 'told_controllers': False})
+    if faults.split_mu is not None:
+        split = faults.split_mu
+        out.append({'type': 'split_mu', 'x_m': list(split.x), 'mu_left': split.mu_left,
+                    'mu_right': split.mu_right, 't_s': _first_time(t, front >= split.x[0]),
+                    't_end_s': _first_time(t, rear > split.x[1]), 'told_controllers': False})
+    return out
+
+
+def fallbacks(log: dict[str, np.ndarray], dt: float) -> dict[str, dict[str, float]]:
+    """Per controller: how often it entered its fallback and for how long.
+
+    ``count`` is the number of entries into the fallback, ``time_s`` the total time its
+    fallback output was applied; ``dt`` is the tick [s]. The MPC's fallback is its shifted
+    previous plan, the allocator's the equal split inside the bounds (docs/mpc.md,
+    docs/allocator.md); both flags are held per tick in the log.
+    """
+    out = {}
+    for level, column in (('mpc', 'mpc_fallback'), ('allocator', 'alloc_fallback')):
+        flag = np.asarray(log[column], dtype=bool)
+        entries = int(np.sum(flag[1:] & ~flag[:-1]) + (flag[0] if flag.size else 0))
+        out[level] = {'count': entries, 'time_s': float(np.sum(flag) * dt)}
+    return out
+
+
 def git_revision(root: Path | None = None) -> str:
     """Short git revision of the source tree ('+dirty' when modified), or 'unknown'."""
     root = root or Path(__file__).resolve().parents[4]
@@ -159,6 +219,9 @@ def compute_kpis(log: dict[str, np.ndarray], scenario: Scenario, config: str,
         'solver_failures': {'mpc': int(np.sum(log['mpc_fallback'] &
                                               np.isfinite(log['mpc_time']))),
                             'allocator': int(np.sum(log['alloc_fallback']))},
+        'fallbacks': fallbacks(log, dt),
+        'faults': fault_events(log, scenario, vehicle),
+        'rejected_inputs': {},
         'sideslip_slack_active_pct': float(
             100.0 * np.mean(log['mpc_slack'][np.isfinite(log['mpc_time'])] > 1e-6)),
         'mode_share_pct': {str(m): float(100.0 * np.mean(log['mode'] == m)) for m in (1, 2, 3)},

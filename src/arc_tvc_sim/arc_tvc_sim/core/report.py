@@ -1,6 +1,8 @@
 """Reports: Tables 2 and 3 beside the paper's values, and the figures 6-8 of the paper.
 
-Works on logs of any backend (arc_tvc_sim.core.log format) and on their KPI dictionaries.
+Works on logs of any backend (arc_tvc_sim.core.log format) and on their KPI dictionaries. For
+runs with faults (docs/faults.md): what was injected, the fallbacks, rejected inputs and solver
+failures, and the fault run against the nominal run of the same scenario and configuration.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from arc_tvc_plant.core.vehicle import G  # noqa: E402
+from arc_tvc_plant.core.vehicle import WHEELS, G  # noqa: E402
 from arc_tvc_sim.core.scenario import CONFIG_LABELS, CONFIGS  # noqa: E402
 
 # Paper Table 2 (140 km/h DLC, mu = 0.85), per configuration in CONFIGS order.
@@ -106,22 +108,123 @@ def table3(kpis: dict[str, dict], with_paper: bool) -> str:
     return '\n'.join(lines)
 
 
+def describe_fault(event: dict) -> str:
+    """One line for an entry of the ``faults`` KPI."""
+    when = 'never reached' if event['t_s'] is None else f"t = {event['t_s']:.2f} s"
+    told = 'controllers told' if event['told_controllers'] else 'controllers not told'
+    kind = event['type']
+    if kind == 'motor_failure':
+        what = f"{event['wheel'].upper()} in-wheel motor fails (zero torque)"
+    elif kind == 'camber_stuck':
+        angle = event['angle_rad']
+        what = ('rear camber actuator stuck' if angle is None else
+                f'rear camber actuator stuck at {math.degrees(angle):.3f} deg')
+    elif kind == 'mu_step':
+        what = f"mu step to {event['mu']:g} from x = {event['x_m']:g} m"
+    else:
+        lo, hi = event['x_m']
+        what = (f"split mu {event['mu_left']:g} left / {event['mu_right']:g} right of the path "
+                f'for x in [{lo:g}, {hi:g}] m')
+        if event['t_end_s'] is not None:
+            when += f" to {event['t_end_s']:.2f} s"
+    return f'{what}: {when} ({told})'
+
+
+def robustness_lines(kpis: dict[str, dict]) -> list[str]:
+    """Markdown list: faults injected, fallbacks, rejected inputs and solver failures."""
+    configs = [c for c in CONFIGS if c in kpis]
+    first = kpis[configs[0]]
+    lines = ['- Faults injected:' + (' none' if not first['faults'] else '')]
+    lines += [f'  - {describe_fault(e)}' for e in first['faults']]
+    for c in configs:
+        k = kpis[c]
+        fb = ', '.join(f"{level} {v['count']} x, {v['time_s']:.2f} s"
+                       for level, v in k['fallbacks'].items())
+        sf = ', '.join(f'{level} {n}' for level, n in k['solver_failures'].items())
+        rejected = ('none' if not k['rejected_inputs'] else '; '.join(
+            f'{node}: ' + ', '.join(f'{reason} {n}' for reason, n in reasons.items())
+            for node, reasons in k['rejected_inputs'].items()))
+        lines.append(f'- {CONFIG_LABELS[c]}: fallbacks {fb}; solver failures {sf}; rejected '
+                     f'inputs {rejected}.')
+    return lines
+
+
+def nominal_table(fault: dict[str, dict], nominal: dict[str, dict]) -> str:
+    """Markdown table: each KPI of the fault run, of the nominal run and the change, per config."""
+    configs = [c for c in CONFIGS if c in fault and c in nominal]
+    head = ['KPI'] + [f'{CONFIG_LABELS[c]} {run}' for c in configs
+                      for run in ('fault', 'nominal', 'change')]
+    lines = ['| ' + ' | '.join(head) + ' |', '|' + ' --- |' * len(head)]
+    for key, label, fmt in KPI_ROWS:
+        row = [label]
+        for c in configs:
+            a, b = fault[c][key], nominal[c][key]
+            row += [fmt.format(a), fmt.format(b)]
+            numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                          for v in (a, b))
+            row.append(f'{(a - b) / abs(b) * 100.0:+.0f} %' if numeric and b else '-')
+        lines.append('| ' + ' | '.join(row) + ' |')
+    return '\n'.join(lines)
+
+
+def figure_faults(fault: dict, nominal: dict, events: list[dict], out: Path,
+                  label: str) -> Path:
+    """Fault run (solid) against the nominal run (dashed).
+
+    Panels: motor torques, yaw moment, camber, sideslip; dotted vertical lines at the fault
+    times.
+    """
+    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    colors = plt.rcParams['axes.prop_cycle'].by_key()['color']
+    for i, name in enumerate(WHEELS):
+        axes[0].plot(fault['t'], fault['motor_torque'][:, i], color=colors[i],
+                     label=f'{name.upper()} fault')
+        axes[0].plot(nominal['t'], nominal['motor_torque'][:, i], '--', color=colors[i],
+                     lw=0.8, label=f'{name.upper()} nominal')
+    _style(axes[0], 'motor torque [N*m]')
+    axes[1].plot(fault['t'], fault['mz_demand'], color=colors[0], label='demanded, fault')
+    axes[1].plot(fault['t'], fault['mz_achieved'], color=colors[1], label='achieved, fault')
+    axes[1].plot(nominal['t'], nominal['mz_achieved'], '--', color=colors[1], lw=0.8,
+                 label='achieved, nominal')
+    _style(axes[1], 'yaw moment [N*m]')
+    for ax, key, ylabel in ((axes[2], 'gamma', 'rear camber gamma_r [deg]'),
+                            (axes[3], 'beta', 'sideslip beta [deg]')):
+        ax.plot(fault['t'], np.degrees(fault[key]), label='fault')
+        ax.plot(nominal['t'], np.degrees(nominal[key]), '--', lw=0.8, label='nominal')
+        _style(ax, ylabel)
+    for event in events:
+        for ax in axes:
+            if event['t_s'] is not None:
+                ax.axvline(event['t_s'], color='k', ls=':', lw=1.0)
+    for ax in axes:
+        ax.legend(fontsize=7, loc='upper right', ncol=2)
+    axes[-1].set_xlabel('t [s]')
+    axes[0].set_title(label)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def _style(ax, ylabel: str) -> None:
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
 
 
 def figure_tracking(runs: dict, path, out: Path) -> Path:
-    """Fig. 6: trajectories against the reference and lateral error, per configuration."""
+    """Fig. 6: trajectories against the reference and lateral error, per configuration.
+
+    ``runs`` maps a configuration (or any other label) to its log.
+    """
     from arc_tvc_sim.core.kpis import path_errors
 
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     ref = path.preview(path.s)
     ax1.plot(ref.x, ref.y, 'k--', lw=1.2, label='reference')
     for config, log in runs.items():
-        ax1.plot(log['x'], log['y'], label=CONFIG_LABELS[config])
+        ax1.plot(log['x'], log['y'], label=CONFIG_LABELS.get(config, config))
         e_y, _ = path_errors(path, log['x'], log['y'], log['psi'])
-        ax2.plot(log['x'], e_y, label=CONFIG_LABELS[config])
+        ax2.plot(log['x'], e_y, label=CONFIG_LABELS.get(config, config))
     _style(ax1, 'Y [m]')
     _style(ax2, 'lateral error e_Y [m]')
     ax2.set_xlabel('X [m]')

@@ -1,9 +1,10 @@
 """Scenario files: what is driven, how fast, on what road, at which rates.
 
 A scenario (YAML, one per file under ``arc_tvc_sim/data/scenarios/``) names speed, friction,
-path, duration, rates, initial state and actuator limits; the actuator configuration is chosen
-separately. Loading is strict: unknown keys, wrong types and inconsistent rates are rejected with
-a message naming the file and the key.
+path, duration, rates, initial state, actuator limits and optionally faults (a motor failure,
+a stuck camber actuator, a friction step or a split-friction section: docs/faults.md); the
+actuator configuration is chosen separately. Loading is strict: unknown keys, wrong types and
+inconsistent rates are rejected with a message naming the file and the key.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Literal
 
 from arc_tvc_plant.core.config import ConfigError, from_mapping, read_yaml, require
+from arc_tvc_plant.core.faults import Faults
 from arc_tvc_plant.core.vehicle import VehicleParams
 
 CONFIGS = ('afs', 'afs_ac', 'afs_tvc', 'afs_tvc_ac')
@@ -107,6 +109,7 @@ class Scenario:
     initial: Initial = field(default_factory=Initial)
     limits: Limits = field(default_factory=Limits)
     kpi_window_x: tuple[float, float] = (50.0, 200.0)
+    faults: Faults = field(default_factory=Faults)
 
     def validate(self) -> None:
         require(0.0 < self.speed_kmh <= 250.0, 'speed_kmh', 'must be in (0, 250] km/h')
@@ -114,6 +117,16 @@ class Scenario:
         require(self.duration > 0.0, 'duration', 'must be positive')
         lo, hi = self.kpi_window_x
         require(lo < hi, 'kpi_window_x', 'must be [x_start, x_end] with x_start < x_end')
+        for i, failure in enumerate(self.faults.motor_failures):
+            require(failure.t < self.duration, f'faults.motor_failures[{i}].t',
+                    f'must be before the end of the run ({self.duration:g} s)')
+        stuck = self.faults.camber_stuck
+        require(stuck is None or stuck.t < self.duration, 'faults.camber_stuck.t',
+                f'must be before the end of the run ({self.duration:g} s)')
+
+    def nominal(self) -> Scenario:
+        """The same scenario without its faults (the reference a fault run is compared with)."""
+        return dataclasses.replace(self, faults=Faults())
 
     @property
     def speed(self) -> float:
