@@ -22,7 +22,8 @@ pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 CONFIG = 'afs_tvc_ac'
 TIMING_COLUMNS = {'mpc_time', 'alloc_time'}   # wall-clock compute times: differ run to run
-RUN_KEYS = {'git_revision', 'exec_time', 'backend', 'mode', 'wall_time_s'}   # not results
+RUN_KEYS = {'git_revision', 'exec_time', 'backend', 'mode', 'wall_time_s', 'run_status',
+            'failure'}   # not results
 
 
 @pytest.fixture(scope='module', params=['dlc_60_wet', 'dlc_140_dry'])

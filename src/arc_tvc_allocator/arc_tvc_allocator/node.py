@@ -2,7 +2,7 @@
 
 ``lockstep``: steps on every vehicle state, with the yaw-moment demand stamped like that state on
 MPC periods (it waits for it) and the latest one in between; publishes the WheelCommand stamped
-like the state. ``realtime``: steps on a wall timer at ``tick_hz`` with the latest inputs.
+like the state. ``realtime``: steps on the arrival of each new state with the latest demand.
 """
 
 from __future__ import annotations
@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.node import Node
 from std_msgs.msg import Header
@@ -49,9 +48,11 @@ class AllocatorNodeParams:
     observers: int = d('extra subscribers (recorders) each output must have before start', 0)
     stale_periods: float = d('realtime: an input older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
+    sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
+        rc.check_sched_priority(self.sched_priority, self.mode)
         for name in ('tick_hz', 'mpc_hz', 'stale_periods', 'deadline_factor'):
             require(getattr(self, name) > 0.0, name, 'must be positive')
         ratio = self.tick_hz / self.mpc_hz
@@ -108,8 +109,8 @@ class AllocatorNode(Node):
                              if mz_dl > 0.0 else None))
         self.state: VehicleState | None = None
         self.demand: YawMomentDemand | None = None
-        self.demand_wall = 0.0
-        self.state_wall = 0.0
+        self.demand_wall: float | None = None
+        self.state_wall: float | None = None
         self.done_ns = -1
         self.state_guard = StampGuard(rc.period_ns(p.tick_hz))
         self.demand_guard = StampGuard(self.mpc_ns)
@@ -120,8 +121,10 @@ class AllocatorNode(Node):
 
     def _start(self) -> None:
         if not self.lockstep:
-            self.create_timer(1.0 / self.p.tick_hz, self._realtime_step,
-                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self.monitor.watchdogs[rc.STATE] = (self.p.stale_periods / self.p.tick_hz,
+                                                lambda: self.state_wall)
+            self.monitor.watchdogs[rc.YAW_MOMENT] = (self.p.stale_periods / self.p.mpc_hz,
+                                                     lambda: self.demand_wall)
 
     def _on_state(self, msg: VehicleState) -> None:
         stamp = rc.stamp_ns(msg.header)
@@ -137,6 +140,12 @@ class AllocatorNode(Node):
         self.state_wall = rc.wall()
         if self.lockstep:
             self._try_lockstep()
+            return
+        # A state ends its watchdog's fallback (no step) at once, not at the next 1 Hz check.
+        self.monitor.set_stale(rc.STATE, False, 0.0)
+        if self.gate.ready and stamp != self.done_ns:
+            self.done_ns = stamp
+            self._realtime_step(msg)
 
     def _on_demand(self, msg: YawMomentDemand) -> None:
         stamp = rc.stamp_ns(msg.header)
@@ -163,19 +172,16 @@ class AllocatorNode(Node):
         self.done_ns = t_ns
         self._step(self.state, self.demand.delta_mz, self.demand.fx_demand)
 
-    def _realtime_step(self) -> None:
-        # No step on a stale state: its command would act on a car that has moved on.
-        state_stale = (self.state is None or rc.wall() - self.state_wall
-                       > self.p.stale_periods / self.p.tick_hz)
-        self.monitor.stale[rc.STATE] = state_stale
-        if state_stale:
-            return
-        stale = (self.demand is None or rc.wall() - self.demand_wall
-                 > self.p.stale_periods / self.p.mpc_hz)
-        self.monitor.stale[rc.YAW_MOMENT] = stale
+    def _realtime_step(self, msg: VehicleState) -> None:
+        # Stepping on arrival, not on a timer of our own, spares the state a wait of up to one
+        # period; with no new state there is no step (a command computed on an old state would
+        # act on a car that has moved on) and the plant's watchdog takes over.
+        age = None if self.demand_wall is None else rc.wall() - self.demand_wall
+        stale = age is None or age > self.p.stale_periods / self.p.mpc_hz
+        self.monitor.set_stale(rc.YAW_MOMENT, stale, age)
         # Stale demand: no corrective moment and no drive force (the car coasts).
         mz, fx = (0.0, 0.0) if stale else (self.demand.delta_mz, self.demand.fx_demand)
-        self._step(self.state, mz, fx)
+        self._step(msg, mz, fx)
 
     def _step(self, msg: VehicleState, mz: float, fx: float) -> None:
         start = rc.wall()

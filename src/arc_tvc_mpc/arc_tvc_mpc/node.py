@@ -2,7 +2,7 @@
 
 ``lockstep``: steps on every vehicle state whose stamp falls on an MPC period and publishes
 steering, camber, yaw-moment demand and status stamped like that state. ``realtime``: steps on
-a wall timer at ``mpc_hz`` on the latest state.
+the arrival of the first state one MPC period after the state of its last step.
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
-from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.node import Node
 from std_msgs.msg import Header
@@ -64,9 +63,11 @@ class MpcNodeParams:
     observers: int = d('extra subscribers (recorders) each output must have before start', 0)
     stale_periods: float = d('realtime: a state older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
+    sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
+        rc.check_sched_priority(self.sched_priority, self.mode)
         require(self.config in CONFIGS, 'config', f'expected one of {list(CONFIGS)}')
         require(self.speed > 0.0, 'speed', 'must be positive')
         for name in ('mpc_hz', 'tick_hz', 'stale_periods', 'deadline_factor'):
@@ -142,8 +143,8 @@ class MpcNode(Node):
             VehicleState, rc.STATE, self._on_state, rc.reliable(rc.DEPTH, state_dl),
             event_callbacks=(SubscriptionEventCallbacks(deadline=misses(rc.STATE))
                              if state_dl > 0.0 else None))
-        self.latest: VehicleState | None = None
-        self.latest_wall = 0.0
+        self.latest_wall: float | None = None
+        self.stepped_ns: int | None = None
         self.state_guard = StampGuard(self.tick_ns)
         self.clock = rc.ControllerClock(self, self.lockstep)
         self.step_header = Header(frame_id='map')
@@ -183,8 +184,8 @@ class MpcNode(Node):
 
     def _start(self) -> None:
         if not self.lockstep:
-            self.create_timer(1.0 / self.p.mpc_hz, self._realtime_step,
-                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self.monitor.watchdogs[rc.STATE] = (self.p.stale_periods / self.p.tick_hz,
+                                                lambda: self.latest_wall)
 
     def _on_state(self, msg: VehicleState) -> None:
         stamp = rc.stamp_ns(msg.header)
@@ -197,18 +198,20 @@ class MpcNode(Node):
             return
         self.state_guard.accept(stamp)
         self.clock.observe(stamp)
-        self.latest = msg
         self.latest_wall = rc.wall()
-        if self.lockstep and stamp % self.mpc_ns == 0:
+        if self.lockstep:
+            if stamp % self.mpc_ns == 0:
+                self._step(msg)
+            return
+        # A state ends its watchdog's fallback (no step) at once, not at the next 1 Hz check.
+        self.monitor.set_stale(rc.STATE, False, 0.0)
+        if self.gate.ready and (self.stepped_ns is None
+                                  or stamp - self.stepped_ns >= self.mpc_ns - self.tick_ns // 2):
+            # Stepping on arrival, not on a timer of our own, spares the state a wait of up to
+            # one period; with no new state there is no step (a command computed on an old
+            # state would act on a car that has moved on).
+            self.stepped_ns = stamp
             self._step(msg)
-
-    def _realtime_step(self) -> None:
-        # No step on a stale state: its command would act on a car that has moved on.
-        stale = (self.latest is None or rc.wall() - self.latest_wall
-                 > self.p.stale_periods / self.p.tick_hz)
-        self.monitor.stale[rc.STATE] = stale
-        if not stale:
-            self._step(self.latest)
 
     def _step(self, msg: VehicleState) -> None:
         if self.mpc is None:

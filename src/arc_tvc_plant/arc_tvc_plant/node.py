@@ -65,9 +65,11 @@ class PlantNodeParams:
     stale_periods: float = d('realtime: a command older than this many periods is stale', 3.0)
     fallback_hold: float = d('realtime: stale steer is held this long [s], then zeroed', 0.5)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
+    sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
+        rc.check_sched_priority(self.sched_priority, self.mode)
         require(self.speed > 0.0, 'speed', 'must be positive')
         require(0.05 <= self.mu <= 1.5, 'mu', 'must be in [0.05, 1.5]')
         require(self.duration >= 0.0, 'duration', 'must not be negative')
@@ -142,6 +144,13 @@ class PlantNode(Node):
         super().__init__('arc_tvc_plant')
         self.p = p = rc.read_parameters(self, PlantNodeParams)
         self.plant = build_plant(p)
+        if p.mode == 'realtime':
+            # A throwaway plant takes the numba compilation or cache load of the first step
+            # (up to 0.5 s) before the start, not in the first tick.
+            warm = build_plant(p)
+            warm.step(np.zeros(6))
+            warm.measure()
+            warm.truth()
         self.steer_ratio = self.plant.params.vehicle.steer_ratio
         self.tick_ns = rc.period_ns(p.tick_hz)
         self.done = False
@@ -187,6 +196,8 @@ class PlantNode(Node):
                 cls, topic, lambda msg, t=topic, f=value, c=check: self._on_command(t, msg, f, c),
                 qos, event_callbacks=ev))
         self.steer_stale_since: float | None = None
+        # Realtime: wall time each state was published, by stamp, until its wheel command is in.
+        self.sent: dict[int, float] = {}
         endpoints = [(self.pub_state, 2 + p.observers), (self.pub_odom, p.observers)]
         endpoints += [(s, 1) for s in subs]
         endpoints += [(pub, p.observers) for pub in self.monitor.publishers]
@@ -203,8 +214,12 @@ class PlantNode(Node):
     def _publish_state(self) -> None:
         header = Header(stamp=self._now_stamp(), frame_id='map')
         m = self.plant.measure()
-        self.pub_state.publish(state_message(header, m, self.plant.truth(), self.p.mu,
-                                             self.steer_ratio))
+        msg = state_message(header, m, self.plant.truth(), self.p.mu, self.steer_ratio)
+        if self.p.mode == 'realtime':
+            t_ns = self.k * self.tick_ns
+            self.sent[t_ns] = rc.wall()
+            self.sent.pop(t_ns - 100 * self.tick_ns, None)   # its command never came
+        self.pub_state.publish(msg)
         self.pub_odom.publish(odometry_message(header, m))
 
     def _on_command(self, topic: str, msg, value, check) -> None:
@@ -219,6 +234,9 @@ class PlantNode(Node):
             return
         guard.accept(stamp)
         self.latest[topic] = (stamp, v, rc.wall())
+        if topic == rc.WHEEL_COMMAND and stamp in self.sent:
+            # State-to-actuation latency: the state's publication to its wheel command's arrival.
+            self.monitor.latencies.append(self.latest[topic][2] - self.sent.pop(stamp))
         if self.p.mode == 'lockstep' and self.gate.ready:
             self._try_advance()
 
@@ -294,9 +312,7 @@ class PlantNode(Node):
         for topic, entry in self.latest.items():
             limit = self.p.stale_periods * self.periods[topic]
             stale[topic] = entry is None or now - entry[2] > limit
-            if stale[topic] and not self.monitor.stale.get(topic, False) and entry is not None:
-                self.get_logger().warn(f'{topic} stale: safe fallback applied')
-            self.monitor.stale[topic] = stale[topic]
+            self.monitor.set_stale(topic, stale[topic], None if entry is None else now - entry[2])
         if stale[rc.STEERING]:
             self.steer_stale_since = self.steer_stale_since or now
             held = self.latest[rc.STEERING]

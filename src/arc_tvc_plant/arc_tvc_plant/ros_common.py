@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import gc
+import os
 import select
 import sys
 import time
@@ -27,7 +28,7 @@ from rclpy.time import Time
 from std_msgs.msg import Header
 
 from arc_tvc_msgs.msg import StepTiming
-from arc_tvc_plant.core.config import ConfigError, from_mapping
+from arc_tvc_plant.core.config import ConfigError, from_mapping, require
 from arc_tvc_plant.core.validate import Rejections, SimClock
 
 # Topic names (relative ones follow the node namespace), docs/interfaces.md.
@@ -249,10 +250,19 @@ class StepMonitor:
         self._times: list[float] = []
         self.deadline_misses: dict[str, int] = {}
         self.stale: dict[str, bool] = {}
+        self.sources: dict[str, str] = {}
+        """Per input, its publishers' node names as last seen (for the stale message)."""
+        self._received: set[str] = set()
+        self.watchdogs: dict[str, tuple[float, Callable[[], float | None]]] = {}
+        """Per input, (stale limit [s], wall time of its last valid message or None), checked
+        before each 1 Hz /diagnostics: for the nodes that step on arrival, whose steps stop
+        with their input."""
         self.overruns = 0
+        self.latencies: list[float] = []
+        """State-to-actuation latencies [s] (the plant, realtime): reported when any."""
         self.rejections = Rejections()
         self._step = 0
-        self._timer = node.create_timer(1.0, self.publish_diagnostics, clock=Clock(
+        self._timer = node.create_timer(1.0, self._periodic, clock=Clock(
             clock_type=ClockType.STEADY_TIME))
 
     @property
@@ -277,6 +287,40 @@ class StepMonitor:
             self.deadline_misses[topic] += 1
         return callback
 
+    def source(self, topic: str) -> str:
+        """Node names of the publishers of ``topic``, from the DDS graph; remembered once seen.
+
+        A publisher killed with SIGKILL stays in the graph until its lease ends, so the name is
+        still found when its input goes stale; the first freshness of an input records it
+        earlier (:meth:`set_stale`).
+        """
+        if not self.sources.get(topic):
+            info = self._node.get_publishers_info_by_topic(self._node.resolve_topic_name(topic))
+            self.sources[topic] = ', '.join(sorted({i.node_name for i in info}))
+        return self.sources[topic] or 'no publisher'
+
+    def set_stale(self, topic: str, stale: bool, age: float | None) -> None:
+        """Watchdog state of an input; ``age`` [s] of its last valid message (None: never).
+
+        A change once the input has been received is logged and published on /diagnostics at
+        once (not at the next 1 Hz one), so that the bag has the time of each fallback.
+        """
+        was = self.stale.get(topic, True)   # never received: stale
+        self.stale[topic] = stale
+        if stale == was or age is None:
+            return
+        if not stale and topic not in self._received:   # the first message: no fallback ended
+            self._received.add(topic)
+            self.source(topic)
+            return
+        if stale:
+            self._node.get_logger().error(
+                f'{topic} stale ({age:.3f} s since the last from {self.source(topic)}): '
+                'safe fallback applied')
+        else:
+            self._node.get_logger().info(f'{topic} fresh again: fallback ended')
+        self.publish_diagnostics()
+
     def reject(self, topic: str, reason: str) -> None:
         """Count a rejected message on ``topic`` (reason naming the field) and log it."""
         self.rejections.add(topic, reason)
@@ -286,12 +330,20 @@ class StepMonitor:
     def _header(self, stamp=None) -> Header:
         return Header(stamp=stamp if stamp is not None else self._stamp(), frame_id='')
 
+    def _periodic(self) -> None:
+        for topic, (limit, received) in self.watchdogs.items():
+            last = received()
+            age = None if last is None else wall() - last
+            self.set_stale(topic, age is None or age > limit, age)
+        self.publish_diagnostics()
+
     def publish_diagnostics(self) -> None:
         t = np.asarray(self._times) if self._times else np.zeros(1)
         misses = sum(self.deadline_misses.values())
         stale = sorted(k for k, v in self.stale.items() if v)
         if stale:
-            level, text = DiagnosticStatus.ERROR, f'stale input: {", ".join(stale)}'
+            level, text = DiagnosticStatus.ERROR, 'stale input: ' + ', '.join(
+                f'{k} (from {self.source(k)})' for k in stale)
         elif self.rejections.total:
             level = DiagnosticStatus.WARN
             text = 'rejected input: ' + ', '.join(
@@ -305,8 +357,14 @@ class StepMonitor:
                   ('compute_p99_s', f'{np.percentile(t, 99):.6f}'),
                   ('compute_max_s', f'{t.max():.6f}'), ('overruns', f'{self.overruns}'),
                   ('deadline_misses', f'{misses}')]
+        if self.latencies:
+            lat = np.asarray(self.latencies)
+            values += [('latency_p50_s', f'{np.percentile(lat, 50):.6f}'),
+                       ('latency_p99_s', f'{np.percentile(lat, 99):.6f}'),
+                       ('latency_max_s', f'{lat.max():.6f}'), ('latency_n', f'{lat.size}')]
         values += [(f'deadline_misses/{k}', f'{v}') for k, v in self.deadline_misses.items()]
         values += [(f'stale/{k}', str(v).lower()) for k, v in self.stale.items()]
+        values += [(f'source/{k}', v) for k, v in self.sources.items()]
         values += self.rejections.values()
         status = DiagnosticStatus(level=level, name=self._name, message=text,
                                   hardware_id='arc_tvc',
@@ -325,6 +383,31 @@ def settle_heap() -> None:
     gc.freeze()
 
 
+SCHED_PRIORITY_TEXT = ('realtime: SCHED_FIFO priority of every thread, 1-99 (0: the default '
+                       'scheduler; needs root, CAP_SYS_NICE or an rtprio limit)')
+"""Description of the ``sched_priority`` parameter of the periodic nodes."""
+
+
+def check_sched_priority(priority: int, mode: str) -> None:
+    """validate() helper: 0-99, realtime only (a lockstep run at full speed would starve)."""
+    require(0 <= priority <= 99, 'sched_priority', 'must be in [0, 99]')
+    require(not priority or mode == 'realtime', 'sched_priority', 'realtime mode only')
+
+
+def set_sched_priority(node: Node, priority: int) -> None:
+    """Put every thread of the process (the executor's and the DDS ones) under SCHED_FIFO.
+
+    A runnable node then preempts every ordinary process at once instead of waiting for its
+    share of a core. Not permitted: logged, and the node goes on with the default scheduler.
+    """
+    try:
+        for tid in os.listdir('/proc/self/task'):
+            os.sched_setscheduler(int(tid), os.SCHED_FIFO, os.sched_param(priority))
+    except OSError as exc:
+        node.get_logger().warn(f'sched_priority {priority}: SCHED_FIFO not permitted ({exc}); '
+                               'default scheduler')
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None) -> None:
     """The Jazzy ``main()`` of every node: init, build, spin, clean shutdown, exit code.
 
@@ -339,6 +422,8 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     try:
         node = make_node()
         settle_heap()
+        if getattr(node.p, 'sched_priority', 0):
+            set_sched_priority(node, node.p.sched_priority)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         if hasattr(node, 'done'):

@@ -8,11 +8,16 @@ recorded vehicle state, so that KPIs and reports read a bag like an in-process r
 
 from __future__ import annotations
 
+import os
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import yaml
+from mcap.records import Channel, Message, Schema
+from mcap.stream_reader import StreamReader
+from mcap.writer import CompressionType, Writer
 from rosbags.highlevel import AnyReader
 
 from arc_tvc_plant import ros_common as rc
@@ -54,6 +59,161 @@ def read_messages(bag_dir: str | Path, topics: list[str] | None = None
         conns = [c for c in reader.connections if topics is None or c.topic in topics]
         for conn, t, raw in reader.messages(connections=conns):
             yield conn.topic, t, reader.deserialize(raw, conn.msgtype)
+
+
+class BagWriter:
+    """rosbag2-layout MCAP bag: ``dir/metadata.yaml`` and ``dir/<file_name>``.
+
+    ``file_name`` defaults to ``<dir name>.mcap``; ``dir`` must not exist. A chunk is on disk
+    once it is closed (at ``chunk_size`` bytes or :meth:`flush`): what a killed writer leaves
+    is read back up to its last closed chunk by :func:`recover`.
+    """
+
+    def __init__(self, bag_dir: Path, chunk_size: int, custom: dict[str, str],
+                 file_name: str | None = None) -> None:
+        bag_dir.mkdir(parents=True)
+        self.dir = bag_dir
+        self.file_name = file_name or f'{bag_dir.name}.mcap'
+        self._stream = (bag_dir / self.file_name).open('wb')
+        self._writer = Writer(self._stream, chunk_size=chunk_size,
+                              compression=CompressionType.ZSTD)
+        self._writer.start(profile='ros2', library='arc_tvc_recorder')
+        self._custom = custom
+        self.topics: dict[int, tuple[str, str, str]] = {}
+        self.counts: dict[int, int] = {}
+        self.t_min = 2 ** 63 - 1
+        self.t_max = 0
+        self.write_metadata()
+
+    def add_topic(self, topic: str, type_name: str, msgdef: str, qos: str) -> int:
+        schema = self._writer.register_schema(name=type_name, encoding='ros2msg',
+                                              data=msgdef.encode())
+        cid = self._writer.register_channel(topic=topic, message_encoding='cdr',
+                                            schema_id=schema,
+                                            metadata={'offered_qos_profiles': qos})
+        self.topics[cid] = (topic, type_name, qos)
+        self.counts[cid] = 0
+        return cid
+
+    def write(self, cid: int, t_ns: int, data: bytes) -> None:
+        self._writer.add_message(channel_id=cid, log_time=t_ns, data=data, publish_time=t_ns,
+                                 sequence=self.counts[cid])
+        self.counts[cid] += 1
+        self.t_min = min(self.t_min, t_ns)
+        self.t_max = max(self.t_max, t_ns)
+
+    def flush(self) -> None:
+        self._writer.flush()
+
+    def close(self) -> None:
+        self._writer.finish()
+        self._stream.close()
+        self.write_metadata()
+
+    def write_metadata(self) -> None:
+        count = sum(self.counts.values())
+        start = self.t_min if count else 0
+        duration = self.t_max - self.t_min if count else 0
+        info = {
+            'version': 9, 'storage_identifier': 'mcap',
+            'duration': {'nanoseconds': duration},
+            'starting_time': {'nanoseconds_since_epoch': start},
+            'message_count': count,
+            'topics_with_message_count': [
+                {'topic_metadata': {'name': topic, 'type': type_name,
+                                    'serialization_format': 'cdr',
+                                    'offered_qos_profiles': qos,
+                                    'type_description_hash': ''},
+                 'message_count': self.counts[cid]}
+                for cid, (topic, type_name, qos) in self.topics.items()],
+            'compression_format': '', 'compression_mode': '',
+            'relative_file_paths': [self.file_name],
+            'files': [{'path': self.file_name,
+                       'starting_time': {'nanoseconds_since_epoch': start},
+                       'duration': {'nanoseconds': duration}, 'message_count': count}],
+            'custom_data': self._custom, 'ros_distro': 'jazzy'}
+        tmp = self.dir / 'metadata.yaml.tmp'
+        tmp.write_text(yaml.safe_dump({'rosbag2_bagfile_information': info}, sort_keys=False))
+        tmp.replace(self.dir / 'metadata.yaml')
+
+
+MCAP_MAGIC = b'\x89MCAP0\r\n'
+"""First and last 8 bytes of a finished MCAP file."""
+TRUNCATED_SUFFIX = '.truncated'
+""":func:`recover` keeps the original file as ``<name>.mcap.truncated``."""
+
+
+def mcap_file(bag_dir: str | Path) -> Path:
+    """The MCAP file of a bag (its metadata's first relative file path)."""
+    return Path(bag_dir) / read_metadata(bag_dir)['relative_file_paths'][0]
+
+
+def is_finished(bag_dir: str | Path) -> bool:
+    """Whether the bag's MCAP file was closed by its writer (summary and footer written)."""
+    path = mcap_file(bag_dir)
+    size = path.stat().st_size
+    if size < 2 * len(MCAP_MAGIC):
+        return False
+    with path.open('rb') as f:
+        f.seek(size - len(MCAP_MAGIC))
+        return f.read() == MCAP_MAGIC
+
+
+def _records_until_torn(stream) -> Iterator[object]:
+    """Records of an MCAP stream, up to where it is torn (a writer killed mid-chunk).
+
+    The stream reader yields the records of a chunk only once the whole chunk is read, so a
+    torn chunk yields none; any error reading the next record marks the torn tail.
+    """
+    records = StreamReader(stream, skip_magic=False).records
+    while True:
+        try:
+            yield next(records)
+        except StopIteration:
+            return
+        except Exception:   # noqa: BLE001  (EOF, short read, bad zstd frame, bad record)
+            return
+
+
+def recover(bag_dir: str | Path, chunk_size: int = 262144) -> dict[str, int]:
+    """Rewrite a bag whose writer died (SIGKILL, crash) as a finished, readable bag.
+
+    Every message of the closed chunks is copied in order into a new MCAP file with summary and
+    footer, and ``metadata.yaml`` is rewritten with the counts (its ``custom_data`` kept, plus
+    ``recovered_from``). The original file is kept beside it as ``<name>.mcap.truncated``.
+    Returns ``messages`` (kept) and ``truncated_bytes`` (size of the original file).
+    """
+    bag_dir = Path(bag_dir)
+    meta = read_metadata(bag_dir)
+    original = mcap_file(bag_dir)
+    name = original.name
+    tmp = bag_dir.parent / f'.{bag_dir.name}.recovering'
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    custom = dict(meta.get('custom_data') or {})
+    custom['recovered_from'] = name + TRUNCATED_SUFFIX
+    out = BagWriter(tmp, chunk_size, custom, file_name=name)
+    schemas: dict[int, Schema] = {}
+    channels: dict[int, int] = {}
+    n = 0
+    with original.open('rb') as stream:
+        for record in _records_until_torn(stream):
+            if isinstance(record, Schema):
+                schemas[record.id] = record
+            elif isinstance(record, Channel) and record.schema_id in schemas:
+                schema = schemas[record.schema_id]
+                channels[record.id] = out.add_topic(
+                    record.topic, schema.name, schema.data.decode(),
+                    record.metadata.get('offered_qos_profiles', ''))
+            elif isinstance(record, Message) and record.channel_id in channels:
+                out.write(channels[record.channel_id], record.log_time, record.data)
+                n += 1
+    out.close()
+    os.replace(original, original.with_name(name + TRUNCATED_SUFFIX))
+    os.replace(tmp / name, original)
+    os.replace(tmp / 'metadata.yaml', bag_dir / 'metadata.yaml')
+    tmp.rmdir()
+    return {'messages': n, 'truncated_bytes': (bag_dir / (name + TRUNCATED_SUFFIX)).stat().st_size}
 
 
 def _ns(header) -> int:
@@ -121,6 +281,61 @@ def bag_to_log(bag_dir: str | Path, namespace: str = '/') -> dict[str, np.ndarra
             log[key][n] = value
         n += 1
     return truncate(log, n)
+
+
+def bag_faults(bag_dir: str | Path) -> dict[str, dict]:
+    """Rejected inputs and watchdog fallbacks of a recorded run, from its /diagnostics.
+
+    ``rejected_inputs``: per node that rejected any (``plant``, ``mpc``, ``allocator``),
+    ``'<topic>.<field>'`` -> messages rejected, from its last /diagnostics
+    (``rejected/<topic>/<field>``; the diagnostics count per field, not per reason).
+    ``fallbacks``: per ``'<node>:stale <topic>'``, ``{'count', 'time_s'}`` of the watchdog's
+    fallback for that input (realtime): an episode lasts from a /diagnostics with
+    ``stale/<topic>: true`` (published at once on each change) to the next ``false``, or to
+    the end of the bag, in log time (the receive time in realtime). An input is stale until
+    its first message, which is start-up, not a fallback: episodes count once it was fresh.
+    """
+    last: dict[str, dict[str, str]] = {}
+    since: dict[str, int] = {}
+    fresh: set[str] = set()
+    fallbacks: dict[str, dict] = {}
+    t_end = 0
+
+    def episode(level: str, start: int, end: int) -> None:
+        entry = fallbacks.setdefault(level, {'count': 0, 'time_s': 0.0})
+        entry['count'] += 1
+        entry['time_s'] += (end - start) * 1e-9
+
+    for topic, t, msg in read_messages(bag_dir):
+        t_end = max(t_end, t)
+        if topic != rc.DIAGNOSTICS:
+            continue
+        for status in msg.status:
+            node = status.name.removeprefix('arc_tvc_')
+            values = {kv.key: kv.value for kv in status.values}
+            last[node] = values
+            for key, value in values.items():
+                if key.startswith('stale/'):
+                    level = f'{node}:stale {key[6:]}'
+                    if value == 'false':
+                        fresh.add(level)
+                        if level in since:
+                            episode(level, since.pop(level), t)
+                    elif level in fresh:
+                        since.setdefault(level, t)
+    for level, start in since.items():
+        episode(level, start, t_end)
+    rejected = {}
+    for node, values in last.items():
+        counts = {}
+        for key, value in values.items():
+            # rejected/<topic> (a total) and rejected/<topic>/<field>; topics hold slashes.
+            topic, _, field = key.removeprefix('rejected/').rpartition('/')
+            if key.startswith('rejected/') and topic in TOPICS:
+                counts[f'{topic}.{field}'] = int(value)
+        if counts:
+            rejected[node] = counts
+    return {'rejected_inputs': rejected, 'fallbacks': fallbacks}
 
 
 WALL_TIME_TOPICS = (rc.TIMING, rc.DIAGNOSTICS)

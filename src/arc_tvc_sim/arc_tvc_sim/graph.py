@@ -3,11 +3,13 @@
 :func:`node_parameters` turns a scenario and a configuration into the ROS parameters of every
 node (written to one ``--params-file``); :class:`Graph` starts the processes, waits until every
 node reports its endpoints matched, starts the plant, follows its progress and stops every
-process cleanly at the end, on a failure and on Ctrl-C.
+process cleanly at the end, on a failure, on the death of a node and on SIGINT/SIGTERM
+(docs/sil.md, "Faults and crashes").
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -20,6 +22,7 @@ from pathlib import Path
 
 import yaml
 
+from arc_tvc_plant.core.config import ConfigError, from_mapping, read_yaml
 from arc_tvc_plant.ros_common import DONE_LINE, PROGRESS_LINE, READY_LINE, START_LINE
 from arc_tvc_sim.core.scenario import Scenario, check_config
 
@@ -31,8 +34,49 @@ DRIVERS = ('arc_tvc_plant', 'arc_tvc_replay')
 """The node that paces a run (started by the start line; its exit ends the run)."""
 
 
+FAULT_GRACE = 2.0
+"""Realtime: after a node died, the others run this long [s, wall] before the run is stopped,
+so that their watchdogs' fallbacks act and their /diagnostics (1 Hz) report it into the bag."""
+
+
 class GraphError(RuntimeError):
-    """A node failed to start, died, or the lockstep run timed out."""
+    """A node failed to start, died, or the lockstep run timed out.
+
+    ``reason`` is the one-line cause (the message adds the tail of the node's log), ``node``
+    the node that died or stopped the run ('' when unknown).
+    """
+
+    def __init__(self, reason: str, node: str = '', detail: str = '') -> None:
+        super().__init__(f'{reason}:\n{detail}' if detail else reason)
+        self.reason = reason
+        self.node = node
+
+
+class Interrupted(KeyboardInterrupt):
+    """The run was stopped by SIGINT or SIGTERM; ``code`` is the exit code 128 + signal."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.code = 128 + signum
+
+
+def raise_on_signals() -> None:
+    """Turn SIGINT and SIGTERM into :class:`Interrupted` (call from the main thread).
+
+    So every node is stopped and the bag closed on either (Python's default SIGTERM exits at
+    once, leaving the nodes, which run in their own sessions, behind).
+    """
+    def handler(signum, _frame):
+        raise Interrupted(signum)
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, handler)
+
+
+def exit_text(code: int) -> str:
+    """How a process ended, from its return code."""
+    if code < 0:
+        return f'killed by {signal.Signals(-code).name}'
+    return f'exited with code {code}'
 
 
 def node_parameters(scenario: Scenario, config: str, mode: str = 'lockstep',
@@ -108,15 +152,21 @@ class Graph:
         Extra ROS arguments per node name (e.g. ``['-p', 'bag:=...']``).
     progress : callable, optional
         Called with the completed fraction reported by the plant.
+    env : dict, optional
+        Environment variables of the processes on top of ours (e.g. ``ROS_DOMAIN_ID``).
     """
 
     def __init__(self, params: dict[str, dict], out_dir: Path,
                  extra_args: dict[str, list[str]] | None = None,
-                 progress: Callable[[float], None] | None = None) -> None:
+                 progress: Callable[[float], None] | None = None,
+                 env: dict[str, str] | None = None) -> None:
         self.params = params
         self.out_dir = Path(out_dir)
         self.extra_args = extra_args or {}
         self.progress = progress
+        self.env = {**os.environ, **(env or {})}
+        self.realtime = any(p['ros__parameters'].get('mode') == 'realtime'
+                            for p in params.values())
         self.children: dict[str, _Child] = {}
 
     def __enter__(self) -> Graph:
@@ -132,7 +182,7 @@ class Graph:
             log = self.out_dir / 'logs' / f'{name}.log'
             proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True, bufsize=1,
-                                    start_new_session=True)
+                                    start_new_session=True, env=self.env)
             child = _Child(name, proc, threading.Event(), log, threading.Event())
             threading.Thread(target=self._pump, args=(child,), daemon=True).start()
             self.children[name] = child
@@ -161,29 +211,45 @@ class Graph:
         for child in self.children.values():
             while not child.ready.wait(0.05):
                 if child.proc.poll() is not None:
-                    raise GraphError(f'{child.name} exited with code {child.proc.returncode} '
-                                     f'before it was ready:\n{self._tail(child.name)}')
+                    raise GraphError(f'{child.name} {exit_text(child.proc.returncode)} before '
+                                     'it was ready', child.name, self._tail(child.name))
                 if time.monotonic() - start > timeout:
-                    raise GraphError(f'{child.name} not matched within {timeout:g} s:\n'
-                                     f'{self._tail(child.name)}')
+                    raise GraphError(f'{child.name} not matched within {timeout:g} s',
+                                     child.name, self._tail(child.name))
         return time.monotonic() - start
 
     def run(self, timeout: float = 3600.0) -> float:
-        """Start the driver (plant or replay), wait for it to finish; return the wall time [s]."""
+        """Start the driver (plant or replay), wait for it to finish; return the wall time [s].
+
+        Raises :class:`GraphError` when the driver reports a failure or a node dies: at once in
+        lockstep (the plant would wait for the dead node), after :data:`FAULT_GRACE` (or at the
+        end of the run, if sooner) in realtime.
+        """
         plant = next(self.children[n] for n in DRIVERS if n in self.children)
         start = time.monotonic()
         plant.proc.stdin.write(START_LINE + '\n')
         plant.proc.stdin.flush()
+        fault: GraphError | None = None
+        fault_at = 0.0
         while not plant.done.wait(0.01):
-            for child in self.children.values():
-                if child.proc.poll() is not None:
-                    raise GraphError(f'{child.name} died (code {child.proc.returncode}):\n'
-                                     f'{self._tail(child.name)}')
-            if time.monotonic() - start > timeout:
+            now = time.monotonic()
+            if fault is None:
+                dead = next((c for c in self.children.values() if c.proc.poll() is not None),
+                            None)
+                if dead is not None:
+                    fault = GraphError(
+                        f'{dead.name} {exit_text(dead.proc.returncode)} at {now - start:.2f} s '
+                        'of the run', dead.name, self._tail(dead.name))
+                    fault_at = now
+            if fault is not None and (not self.realtime or now - fault_at >= FAULT_GRACE):
+                raise fault
+            if now - start > timeout:
                 raise GraphError(f'run not finished within {timeout:g} s')
+        if fault is not None:
+            raise fault
         wall = time.monotonic() - start
         if plant.failure:
-            raise GraphError(f'{plant.name}: {plant.failure}')
+            raise GraphError(f'{plant.name}: {plant.failure}', plant.name)
         return wall
 
     def stop(self, drain: float = 0.3, timeout: float = 10.0) -> None:
@@ -198,21 +264,107 @@ class Graph:
         finally:   # a second Ctrl-C during the drain still stops every process
             for child in order:
                 if child.proc.poll() is None:
-                    os.killpg(child.proc.pid, signal.SIGINT)
+                    # SIGCONT: a stopped (hung) node takes its SIGINT too.
+                    with contextlib.suppress(ProcessLookupError):
+                        os.killpg(child.proc.pid, signal.SIGINT)
+                        os.killpg(child.proc.pid, signal.SIGCONT)
             deadline = time.monotonic() + timeout
             for child in order:
                 try:
                     child.proc.wait(max(0.1, deadline - time.monotonic()))
                 except (subprocess.TimeoutExpired, KeyboardInterrupt):
-                    os.killpg(child.proc.pid, signal.SIGKILL)
+                    with contextlib.suppress(ProcessLookupError):
+                        os.killpg(child.proc.pid, signal.SIGKILL)
                     child.proc.wait()
 
     def __exit__(self, *exc) -> None:
         self.stop()
 
 
-def run_graph(params: dict[str, dict], out_dir: Path) -> float:
+def run_graph(params: dict[str, dict], out_dir: Path, env: dict[str, str] | None = None
+              ) -> float:
     """Start the graph of ``params``, run it to the end, stop it; return the run wall time."""
-    with Graph(params, out_dir) as graph:
+    with Graph(params, out_dir, env=env) as graph:
         graph.wait_ready()
         return graph.run()
+
+
+ROS_PARAMETERS = frozenset({'use_sim_time'})
+"""Parameters every rclpy node has besides its own."""
+
+
+def _section_applies(key: str, node: str) -> bool:
+    # rcl's node-name patterns of a parameters file: name, /ns/name, /** and /**/name, /*.
+    last = key.rstrip('/').rsplit('/', 1)[-1]
+    return last in (node, '*', '**')
+
+
+def check_params_file(file: str | Path, node: str, cls: type,
+                      overrides: dict | None = None) -> None:
+    """Check a ROS parameters file for ``node`` before the node starts.
+
+    Every section whose name applies to ``node`` must be ``{ros__parameters: {...}}`` whose keys
+    are parameters of ``cls`` (the node's parameter dataclass) or :data:`ROS_PARAMETERS`, with
+    values of the right type and range, and every ``*_file`` it names must be readable. Raises
+    :class:`ConfigError` naming the file, the key and what was expected. ``overrides`` are the
+    values the script sets itself (the recorder's ``bag``).
+    """
+    file = str(file)
+    try:
+        data = read_yaml(file)
+    except ConfigError as exc:
+        mark = getattr(exc.__cause__, 'problem_mark', None)
+        if mark is None:
+            raise
+        # One line: where, and what the parser expected (its own message spans several).
+        raise ConfigError(file, f'line {mark.line + 1}, column {mark.column + 1}',
+                          f'invalid YAML: {exc.__cause__.problem}') from exc
+    sections = [k for k in data if _section_applies(str(k), node)]
+    if not sections:
+        raise ConfigError(file, '<file>', f'no section for node {node} (expected a key '
+                          f'{node}, /{node} or /**)')
+    for key in sections:
+        section = data[key]
+        if not isinstance(section, dict) or set(section) != {'ros__parameters'}:
+            raise ConfigError(file, str(key), 'expected a mapping with the one key '
+                              'ros__parameters')
+        values = section['ros__parameters']
+        prefix = f'{key}.ros__parameters.'
+        if not isinstance(values, dict):
+            raise ConfigError(file, prefix[:-1], 'expected a mapping of parameter names to '
+                              'values')
+        own = {k: v for k, v in values.items() if k not in ROS_PARAMETERS}
+        params = from_mapping(cls, {**own, **(overrides or {})}, file, prefix)
+        for name, value in values.items():
+            if name.endswith('_file') and getattr(params, name):
+                try:
+                    with open(value, 'rb') as f:
+                        f.read(1)
+                except OSError as exc:
+                    raise ConfigError(file, prefix + name,
+                                      f'{value}: expected a readable file ({exc.strerror})'
+                                      ) from exc
+
+
+def check_script_params(prog: str, argv: list[str], node: str, cls: type,
+                        overrides: dict | None = None) -> int:
+    """:func:`check_params_file` of every ``--params``/``--params-file`` of a node script.
+
+    Returns 0, or prints ``<prog>: <file>: <key>: <expected>`` on stderr and returns 2. A
+    ``-r __node:=NAME`` remapping is the node name the sections are matched against.
+    """
+    files = []
+    for i, arg in enumerate(argv):
+        if arg in ('--params', '--params-file') and i + 1 < len(argv):
+            files.append(argv[i + 1])
+        elif arg.startswith('--params='):
+            files.append(arg.split('=', 1)[1])
+        elif arg.startswith(('__node:=', '__name:=')):
+            node = arg.split(':=', 1)[1]
+    try:
+        for file in files:
+            check_params_file(file, node, cls, overrides)
+    except ConfigError as exc:
+        print(f'{prog}: {exc}', file=sys.stderr)
+        return 2
+    return 0

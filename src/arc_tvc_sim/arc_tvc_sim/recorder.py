@@ -18,7 +18,6 @@ from pathlib import Path
 
 import rclpy
 import yaml
-from mcap.writer import CompressionType, Writer
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
@@ -27,7 +26,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from arc_tvc_plant import ros_common as rc
 from arc_tvc_plant.core.config import ConfigError, require
-from arc_tvc_sim.bag import TOPICS
+from arc_tvc_sim.bag import TOPICS, BagWriter
 
 d = rc.describe
 
@@ -91,76 +90,6 @@ def qos_yaml(qos) -> str:
                'liveliness': 0, 'liveliness_lease_duration': {'sec': 0, 'nsec': 0},
                'avoid_ros_namespace_conventions': False}
     return yaml.safe_dump([profile], sort_keys=False)
-
-
-class BagWriter:
-    """rosbag2-layout MCAP bag: ``dir/metadata.yaml`` and ``dir/<dir name>.mcap``."""
-
-    def __init__(self, bag_dir: Path, chunk_size: int, custom: dict[str, str]) -> None:
-        bag_dir.mkdir(parents=True)
-        self.dir = bag_dir
-        self.file_name = f'{bag_dir.name}.mcap'
-        self._stream = (bag_dir / self.file_name).open('wb')
-        self._writer = Writer(self._stream, chunk_size=chunk_size,
-                              compression=CompressionType.ZSTD)
-        self._writer.start(profile='ros2', library='arc_tvc_recorder')
-        self._custom = custom
-        self.topics: dict[int, tuple[str, str, str]] = {}
-        self.counts: dict[int, int] = {}
-        self.t_min = 2 ** 63 - 1
-        self.t_max = 0
-        self.write_metadata()
-
-    def add_topic(self, topic: str, type_name: str, msgdef: str, qos: str) -> int:
-        schema = self._writer.register_schema(name=type_name, encoding='ros2msg',
-                                              data=msgdef.encode())
-        cid = self._writer.register_channel(topic=topic, message_encoding='cdr',
-                                            schema_id=schema,
-                                            metadata={'offered_qos_profiles': qos})
-        self.topics[cid] = (topic, type_name, qos)
-        self.counts[cid] = 0
-        return cid
-
-    def write(self, cid: int, t_ns: int, data: bytes) -> None:
-        self._writer.add_message(channel_id=cid, log_time=t_ns, data=data, publish_time=t_ns,
-                                 sequence=self.counts[cid])
-        self.counts[cid] += 1
-        self.t_min = min(self.t_min, t_ns)
-        self.t_max = max(self.t_max, t_ns)
-
-    def flush(self) -> None:
-        self._writer.flush()
-
-    def close(self) -> None:
-        self._writer.finish()
-        self._stream.close()
-        self.write_metadata()
-
-    def write_metadata(self) -> None:
-        count = sum(self.counts.values())
-        start = self.t_min if count else 0
-        duration = self.t_max - self.t_min if count else 0
-        info = {
-            'version': 9, 'storage_identifier': 'mcap',
-            'duration': {'nanoseconds': duration},
-            'starting_time': {'nanoseconds_since_epoch': start},
-            'message_count': count,
-            'topics_with_message_count': [
-                {'topic_metadata': {'name': topic, 'type': type_name,
-                                    'serialization_format': 'cdr',
-                                    'offered_qos_profiles': qos,
-                                    'type_description_hash': ''},
-                 'message_count': self.counts[cid]}
-                for cid, (topic, type_name, qos) in self.topics.items()],
-            'compression_format': '', 'compression_mode': '',
-            'relative_file_paths': [self.file_name],
-            'files': [{'path': self.file_name,
-                       'starting_time': {'nanoseconds_since_epoch': start},
-                       'duration': {'nanoseconds': duration}, 'message_count': count}],
-            'custom_data': self._custom, 'ros_distro': 'jazzy'}
-        tmp = self.dir / 'metadata.yaml.tmp'
-        tmp.write_text(yaml.safe_dump({'rosbag2_bagfile_information': info}, sort_keys=False))
-        tmp.replace(self.dir / 'metadata.yaml')
 
 
 class RecorderNode(Node):

@@ -5,6 +5,7 @@ Used by ``scripts/run_sil`` (graph + bag + report) and ``scripts/report`` (bag o
 
 from __future__ import annotations
 
+import os
 import statistics
 import tempfile
 import time
@@ -12,36 +13,75 @@ from collections.abc import Callable
 from pathlib import Path
 
 from arc_tvc_plant.core.vehicle import load_vehicle
-from arc_tvc_sim.bag import bag_to_log, read_metadata
+from arc_tvc_sim.bag import bag_faults, bag_to_log, is_finished, read_metadata, recover
 from arc_tvc_sim.core.compare import write_report
 from arc_tvc_sim.core.harness import RunResult, reference_path
 from arc_tvc_sim.core.kpis import compute_kpis
 from arc_tvc_sim.core.report import write_json
 from arc_tvc_sim.core.scenario import Scenario, check_config, load_scenario
-from arc_tvc_sim.graph import Graph, node_parameters, run_graph
+from arc_tvc_sim.graph import Graph, GraphError, node_parameters, run_graph
+
+STATUS_FILE = 'status.json'
+"""``run_sil`` marks its run directory: ``{"status": running | completed | failed |
+interrupted, "reason": ...}``; only a completed run is a result."""
 
 
-def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None) -> dict:
-    """KPIs (``out_dir/kpis.json``), ``report.md`` and figures computed from a bag alone."""
+def mark_run(out_dir: Path, status: str, reason: str = '') -> None:
+    """Write the run directory's :data:`STATUS_FILE` (creating the directory)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_json(out_dir / STATUS_FILE, {'status': status, 'reason': reason})
+
+
+def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None,
+               failure: str = '') -> dict:
+    """KPIs (``out_dir/kpis.json``), ``report.md`` and figures computed from a bag alone.
+
+    ``failure`` (the reason a run failed) is written as ``run_status: failed`` and ``failure``
+    into the KPIs and at the top of the report, whose figures then cover the recorded part of
+    the run; a bag without a single commanded state gets the KPI file with these keys only.
+    """
     meta = read_metadata(bag_dir).get('custom_data') or {}
     scenario = load_scenario(meta['scenario'])
     config = check_config(meta['config'])
     log = bag_to_log(bag_dir)
+    status = {'run_status': 'failed' if failure else 'completed', 'failure': failure}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if not len(log['t']):
+        kpis = {'scenario': scenario.name, 'config': config, **status}
+        write_json(out_dir / 'kpis.json', kpis)
+        (out_dir / 'report.md').write_text(f'# Run failed\n\n{failure}\n\nNo commanded state '
+                                           'was recorded: no KPIs.\n')
+        return kpis
     kpis = compute_kpis(log, scenario, config, reference_path(scenario),
                         scenario.vehicle(load_vehicle()))
+    faults = bag_faults(bag_dir)
+    kpis['rejected_inputs'] = faults['rejected_inputs']
+    kpis['fallbacks'] = {**kpis.get('fallbacks', {}), **faults['fallbacks']}
     kpis['backend'] = 'ros'
     kpis['mode'] = meta.get('mode', '')
+    kpis.update(status)
     if wall_time is not None:
         kpis['wall_time_s'] = wall_time
-    out_dir.mkdir(parents=True, exist_ok=True)
     write_json(out_dir / 'kpis.json', kpis)
-    write_report(out_dir, {scenario.name: (scenario, {config: kpis}, {config: log})}, 'ros')
+    report = write_report(out_dir, {scenario.name: (scenario, {config: kpis}, {config: log})},
+                          'ros')
+    if failure:
+        report.write_text(f'**Run failed: {failure}.** The tables and figures cover the '
+                          f'recorded {log["t"][-1]:.2f} s only.\n\n' + report.read_text())
     return kpis
 
 
 def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: bool = True,
-            timeout: float = 10.0, show: Callable[[str], None] = print) -> dict:
-    """Run the graph once; return timings (and the KPIs when recording)."""
+            timeout: float = 10.0, show: Callable[[str], None] = print,
+            env: dict[str, str] | None = None) -> dict:
+    """Run the graph once; return timings (and the KPIs when recording).
+
+    ``out_dir/status.json`` says running, then completed, failed or interrupted. A failed run
+    (:class:`GraphError`, re-raised) still gets its KPIs and report from what the bag holds,
+    marked failed with the reason; a bag left unfinished by a dead recorder is recovered first
+    (:func:`arc_tvc_sim.bag.recover`). An interrupted run (KeyboardInterrupt, re-raised) keeps
+    its bag, closed, and gets no KPIs.
+    """
     scenario = load_scenario(scenario_name)
     check_config(config)
     bag = out_dir / 'bag' if record else None
@@ -57,14 +97,31 @@ def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: b
             show(f'  {fraction * 100:5.1f} % of {scenario.duration:g} s simulated')
 
     start = time.monotonic()
-    with Graph(params, out_dir, progress=progress) as graph:
-        ready = graph.wait_ready()
-        show(f'graph ready: every endpoint matched after {ready:.2f} s')
-        run = graph.run()
-    out = {'startup_s': ready, 'run_wall_s': run, 'sim_s': scenario.duration,
-           'total_wall_s': time.monotonic() - start}
-    if record:
-        out['kpis'] = report_bag(bag, out_dir, wall_time=run)
+    mark_run(out_dir, 'running')
+    ready = run = 0.0
+    failure: GraphError | None = None
+    try:
+        try:
+            with Graph(params, out_dir, progress=progress, env=env) as graph:
+                ready = graph.wait_ready()
+                show(f'graph ready: every endpoint matched after {ready:.2f} s')
+                run = graph.run()
+        except GraphError as exc:
+            failure = exc
+        reason = failure.reason if failure else ''
+        out = {'startup_s': ready, 'run_wall_s': run, 'sim_s': scenario.duration,
+               'total_wall_s': time.monotonic() - start}
+        if record and (bag / 'metadata.yaml').is_file():
+            if not is_finished(bag):
+                kept = recover(bag)['messages']
+                show(f'bag not closed by the recorder: recovered {kept} messages')
+            out['kpis'] = report_bag(bag, out_dir, wall_time=run or None, failure=reason)
+    except KeyboardInterrupt as exc:
+        mark_run(out_dir, 'interrupted', str(exc) or 'SIGINT')
+        raise
+    mark_run(out_dir, 'failed' if failure else 'completed', reason)
+    if failure is not None:
+        raise failure
     return out
 
 
@@ -91,14 +148,26 @@ def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -
             'real_time_factor': sim / wall}
 
 
+RT_PRIORITIES = {'arc_tvc_plant': 80, 'arc_tvc_allocator': 80, 'arc_tvc_mpc': 70}
+"""SCHED_FIFO priorities of a realtime run with ``fifo``: the plant and the allocator, in
+series on the state-to-actuation path, above the MPC (its output is needed a period later);
+the recorder keeps the default scheduler."""
+
+
 def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
-                     sample_period: float = 0.5) -> dict:
-    """A realtime run of ``duration`` s on a gentle weave at 60 km/h, measured from outside.
+                     sample_period: float = 0.5, fifo: bool = False) -> dict:
+    """A realtime run of ``duration`` s on a gentle weave at 60 km/h, and its figures.
 
     Returns per node CPU % of one core and peak RSS [MB] (psutil, sampled every
-    ``sample_period`` s), deadline misses per topic (the nodes' last /diagnostics), and the
-    state-to-actuation latency: for each wheel command, its arrival at the recorder minus the
-    arrival of the vehicle state it was computed from (same stamp), p50 / p99 / max [ms].
+    ``sample_period`` s); deadline misses per topic (the nodes' last /diagnostics); the
+    state-to-actuation latency measured by the plant, from the publication of each state to the
+    arrival of the wheel command computed from it, p50 / p99 / max [ms] (its last
+    /diagnostics); and the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
+    came more than 10 ms (one state period) late, with the longest [ms]: a 100 Hz publisher that
+    lost no time of its own would miss its 20 ms deadline once per such stall. The thread runs
+    under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
+    host deschedules it), not the load of other processes. With ``fifo`` the nodes run under
+    SCHED_FIFO (:data:`RT_PRIORITIES`).
     """
     import threading
 
@@ -118,8 +187,12 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
         scenario = load_scenario(tmp / 'weave.yaml')
         bag = tmp / 'run' / 'bag'
         peak, cpu0, cpu1 = {}, {}, {}
+        stalls, probe_scheduler = [], ['default']
         stop = threading.Event()
-        with Graph(node_parameters(scenario, config, 'realtime', bag), tmp / 'run') as graph:
+        params = node_parameters(scenario, config, 'realtime', bag)
+        for name, priority in RT_PRIORITIES.items() if fifo else ():
+            params[name]['ros__parameters']['sched_priority'] = priority
+        with Graph(params, tmp / 'run') as graph:
             graph.wait_ready()
             procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}
 
@@ -136,35 +209,46 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
                         except psutil.Error:
                             pass
 
+            def probe() -> None:
+                try:
+                    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(99))
+                    probe_scheduler[0] = 'fifo'
+                except OSError:
+                    pass   # the default scheduler: other processes' load counts as stalls
+                last = time.monotonic()
+                while not stop.is_set():
+                    time.sleep(0.001)
+                    now = time.monotonic()
+                    if now - last > 0.011:
+                        stalls.append(now - last - 0.001)
+                    last = now
+
             for name, p in procs.items():
                 cpu0[name] = cpu(p)
-            sampler = threading.Thread(target=sample, daemon=True)
+            threads = [threading.Thread(target=f, daemon=True) for f in (sample, probe)]
             t0 = time.monotonic()
-            sampler.start()
+            for thread in threads:
+                thread.start()
             wall = graph.run()
             stop.set()
-            sampler.join()
+            for thread in threads:
+                thread.join()
             wall = time.monotonic() - t0
-        arrival = {'state': {}, 'wheel': {}}
-        misses = {}
-        for topic, t, msg in read_messages(bag, ['/vehicle/state', '/control/wheel_command',
-                                                 '/diagnostics']):
-            if topic == '/diagnostics':
-                for status in msg.status:
-                    for kv in status.values:
-                        if kv.key.startswith('deadline_misses/'):
-                            misses[f'{status.name}:{kv.key[16:]}'] = int(kv.value)
-                continue
-            key = 'state' if topic == '/vehicle/state' else 'wheel'
-            stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-            arrival[key].setdefault(stamp, t)
-    lat = np.array([t - arrival['state'][s] for s, t in arrival['wheel'].items()
-                    if s in arrival['state']]) * 1e-6
+        misses, latency = {}, {}
+        for _, _, msg in read_messages(bag, ['/diagnostics']):
+            for status in msg.status:
+                for kv in status.values:
+                    if kv.key.startswith('deadline_misses/'):
+                        misses[f'{status.name}:{kv.key[16:]}'] = int(kv.value)
+                    elif kv.key.startswith('latency_'):
+                        latency[kv.key[8:].removesuffix('_s')] = float(kv.value)
     return {
         'duration_s': duration, 'wall_s': wall,
-        'latency_ms': {'p50': float(np.percentile(lat, 50)), 'p99': float(np.percentile(lat, 99)),
-                       'max': float(lat.max()), 'n': int(lat.size)},
+        'latency_ms': {'p50': 1e3 * latency['p50'], 'p99': 1e3 * latency['p99'],
+                       'max': 1e3 * latency['max'], 'n': int(latency['n'])},
         'deadline_misses': misses,
         'cpu_pct': {n: 100.0 * (cpu1.get(n, cpu0[n]) - cpu0[n]) / wall for n in cpu0},
         'peak_rss_mb': {n: v / 2 ** 20 for n, v in peak.items()},
+        'stalls': {'over_10ms': len(stalls), 'over_20ms': sum(s > 0.02 for s in stalls),
+                   'max_ms': 1e3 * max(stalls, default=0.0), 'scheduler': probe_scheduler[0]},
     }

@@ -1,0 +1,364 @@
+"""Faults during a run: killed and hung nodes, a killed recorder, interrupts, parallel domains.
+
+Each test starts the graph (most through ``scripts/run_sil``, as a user would), injects the
+fault and checks what the issue asks: detection, fallback, /diagnostics naming the node, the run
+marked failed with the reason, the bag closed (or recovered), and no process of the run left.
+"""
+
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import psutil
+import pytest
+from test_graph_stack import DETERMINISTIC, short_scenario
+
+from arc_tvc_plant import ros_common as rc
+from arc_tvc_sim.bag import (
+    TRUNCATED_SUFFIX,
+    compare_payloads,
+    is_finished,
+    payloads,
+    read_messages,
+    read_metadata,
+)
+from arc_tvc_sim.core.scenario import load_scenario
+from arc_tvc_sim.graph import node_parameters, run_graph
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = 'afs_tvc_ac'
+MODULES = {'arc_tvc_mpc': 'arc_tvc_mpc.node', 'arc_tvc_allocator': 'arc_tvc_allocator.node',
+           'arc_tvc_plant': 'arc_tvc_plant.node', 'arc_tvc_recorder': 'arc_tvc_sim.recorder'}
+ERROR = 2   # diagnostic_msgs/DiagnosticStatus.ERROR
+STALE = re.compile(r'(\S+) stale \(([0-9.]+) s since the last from (\S+)\)')
+"""The log line of a watchdog firing (ros_common.StepMonitor.set_stale)."""
+
+
+class SilRun:
+    """``scripts/run_sil`` as a subprocess, its stdout followed line by line."""
+
+    def __init__(self, out: Path, *args: str) -> None:
+        self.out = out
+        self.proc = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'run_sil'),
+                                      '--config', CONFIG, '--out', str(out), *args],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.lines: list[str] = []
+        self._new = threading.Condition()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        for line in self.proc.stdout:
+            with self._new:
+                self.lines.append(line)
+                self._new.notify_all()
+
+    def wait_for(self, text: str, timeout: float = 90.0) -> None:
+        """Block until a line of stdout contains ``text``."""
+        deadline = time.monotonic() + timeout
+        with self._new:
+            while not any(text in line for line in self.lines):
+                left = deadline - time.monotonic()
+                assert left > 0 and self.proc.poll() is None, \
+                    f'no {text!r} in run_sil output:\n{"".join(self.lines)}'
+                self._new.wait(min(left, 0.5))
+
+    def pid(self, node: str) -> int:
+        """Process id of one node of this run."""
+        return next(p.pid for p in run_processes(self.out)
+                    if MODULES[node] in p.info['cmdline'])
+
+    def finish(self, timeout: float = 60.0) -> tuple[int, str]:
+        """Exit code and stderr of run_sil."""
+        _, err = self.proc.communicate(timeout=timeout)
+        return self.proc.returncode, err
+
+
+def run_processes(out: Path) -> list[psutil.Process]:
+    """Every live process of the run in ``out`` (each node gets ``out/params.yaml``)."""
+    params = str(out / 'params.yaml')
+    return [p for p in psutil.process_iter(['cmdline', 'status'])
+            if p.info['cmdline'] and params in p.info['cmdline']
+            and p.info['status'] != psutil.STATUS_ZOMBIE]
+
+
+def assert_no_process_left(out: Path) -> None:
+    assert run_processes(out) == []
+
+
+def diagnostics_after(bag: Path, t_ns: int) -> dict[str, list]:
+    """The /diagnostics statuses logged after ``t_ns``, per node."""
+    out: dict[str, list] = {}
+    for _, t, msg in read_messages(bag, ['/diagnostics']):
+        if t > t_ns:
+            for status in msg.status:
+                out.setdefault(status.name, []).append(status)
+    return out
+
+
+def stale_lines(out: Path, node: str) -> dict[str, tuple[float, str]]:
+    """Per input, the age [s] at detection and the named publisher, from the node's log."""
+    text = (out / 'logs' / f'{node}.log').read_text()
+    return {topic: (float(age), source) for topic, age, source in STALE.findall(text)}
+
+
+def assert_failed_run(out: Path, code: int, err: str, reason: str) -> dict:
+    """Exit code 1, the reason on stderr, in status.json, kpis.json and the report."""
+    assert code == 1, err
+    assert reason in err
+    status = json.loads((out / 'status.json').read_text())
+    assert status['status'] == 'failed' and reason in status['reason']
+    kpis = json.loads((out / 'kpis.json').read_text())
+    assert kpis['run_status'] == 'failed' and reason in kpis['failure']
+    assert (out / 'report.md').read_text().startswith(f'**Run failed: {status["reason"]}')
+    return kpis
+
+
+def assert_bag_closed_and_complete(bag: Path, t_kill: int) -> None:
+    """The recorder closed the bag and its metadata counts every message.
+
+    It runs past the kill: the fallback period is in it.
+    """
+    assert is_finished(bag)
+    meta = read_metadata(bag)
+    times = [t for _, t, _ in read_messages(bag)]
+    assert meta['message_count'] == len(times)
+    assert max(times) > t_kill + 1_000_000_000
+
+
+def kill_mid_run(tmp_path: Path, node: str) -> tuple[Path, int, int, str]:
+    """A 6 s realtime run of the short wet DLC with ``node`` SIGKILLed 2 s into it."""
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
+    run.wait_for('graph ready')
+    time.sleep(2.0)
+    pid = run.pid(node)
+    t_kill = time.time_ns()
+    os.kill(pid, signal.SIGKILL)
+    code, err = run.finish()
+    return out, t_kill, code, err
+
+
+def test_sigkill_of_the_mpc_in_realtime_falls_back_reports_it_and_fails_the_run(tmp_path):
+    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_mpc')
+    assert_failed_run(out, code, err, 'arc_tvc_mpc killed by SIGKILL')
+    assert_no_process_left(out)
+    bag = out / 'bag'
+    assert_bag_closed_and_complete(bag, t_kill)
+    # Detected within 3 MPC periods (+ the watchdog's own period of 10 ms and scheduling).
+    allocator, plant = stale_lines(out, 'arc_tvc_allocator'), stale_lines(out, 'arc_tvc_plant')
+    print(f'detection age: allocator {allocator}, plant {plant}')
+    for seen in (allocator['control/yaw_moment'], plant['control/steering'],
+                 plant['control/camber']):
+        assert seen[1] == 'arc_tvc_mpc'
+        assert seen[0] <= 3 * 0.02 + 3 * 0.01
+    diag = diagnostics_after(bag, t_kill)
+    for node, topics in (('arc_tvc_allocator', ['control/yaw_moment']),
+                         ('arc_tvc_plant', ['control/steering', 'control/camber'])):
+        errors = [s.message for s in diag[node] if s.level == ERROR]
+        assert errors, node
+        for topic in topics:
+            assert f'{topic} (from arc_tvc_mpc)' in errors[-1]
+    # Fallbacks: the allocator coasts (no moment, no drive force); the plant held the steer
+    # for 0.5 s, then steered straight, and zeroed the camber.
+    # (From its report of the last change to stale: a loaded machine may add a short episode,
+    # a late MPC step, before the kill.)
+    stale = [(t, {kv.key: kv.value for kv in s.values}.get('stale/control/yaw_moment'))
+             for _, t, msg in read_messages(bag, ['/diagnostics'])
+             for s in msg.status if s.name == 'arc_tvc_allocator']
+    last_fresh = max(t for t, value in stale if value == 'false')
+    t_err = min(t for t, value in stale if value == 'true' and t > last_fresh)
+    wheel = [m for _, t, m in read_messages(bag, ['/control/wheel_command']) if t > t_err]
+    assert wheel and all(m.mz_demand == 0.0 and m.fx_demand == 0.0 for m in wheel)
+    last = [m for _, _, m in read_messages(bag, ['/vehicle/state'])][-1]
+    assert abs(last.delta_f) < 1e-3 and abs(last.gamma_r) < 1e-3
+    kpis = json.loads((out / 'kpis.json').read_text())
+    # The last episode runs from the kill to the end; a loaded machine adds short ones (a late
+    # MPC step) before it.
+    for level in ('allocator:stale control/yaw_moment', 'plant:stale control/steering'):
+        assert kpis['fallbacks'][level]['count'] >= 1
+        assert kpis['fallbacks'][level]['time_s'] > 1.0
+
+
+def test_sigkill_of_the_allocator_in_realtime_makes_the_plant_coast_and_fails_the_run(
+        tmp_path):
+    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_allocator')
+    assert_failed_run(out, code, err, 'arc_tvc_allocator killed by SIGKILL')
+    assert_no_process_left(out)
+    bag = out / 'bag'
+    assert_bag_closed_and_complete(bag, t_kill)
+    plant = stale_lines(out, 'arc_tvc_plant')
+    print(f'detection age: plant {plant}')
+    age, source = plant['control/wheel_command']
+    assert source == 'arc_tvc_allocator' and age <= 3 * 0.01 + 3 * 0.01
+    errors = [s.message for s in diagnostics_after(bag, t_kill)['arc_tvc_plant']
+              if s.level == ERROR]
+    assert errors and 'control/wheel_command (from arc_tvc_allocator)' in errors[-1]
+    # Coasting: zero motor torque; the MPC kept steering.
+    last = [m for _, _, m in read_messages(bag, ['/vehicle/state'])][-1]
+    assert max(abs(t) for t in last.truth.motor_torque) < 1.0
+    steer_after = [t for _, t, _ in read_messages(bag, ['/control/steering']) if t > t_kill]
+    assert len(steer_after) > 50
+
+
+def test_sigkill_of_the_plant_in_realtime_stops_the_controllers_and_fails_the_run(tmp_path):
+    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_plant')
+    assert_failed_run(out, code, err, 'arc_tvc_plant killed by SIGKILL')
+    assert_no_process_left(out)
+    bag = out / 'bag'
+    assert is_finished(bag)
+    diag = diagnostics_after(bag, t_kill)
+    for node in ('arc_tvc_mpc', 'arc_tvc_allocator'):
+        errors = [s.message for s in diag[node] if s.level == ERROR]
+        assert errors and 'vehicle/state (from arc_tvc_plant)' in errors[-1], node
+    # No command computed on a stale state: none is stamped after the last state.
+    last_state = max(m.header.stamp.sec * 10 ** 9 + m.header.stamp.nanosec
+                     for _, _, m in read_messages(bag, ['/vehicle/state']))
+    for _, _, m in read_messages(bag, ['/control/steering', '/control/wheel_command']):
+        assert m.header.stamp.sec * 10 ** 9 + m.header.stamp.nanosec <= last_state
+
+
+def test_a_hung_mpc_in_lockstep_fails_the_run_within_the_timeout_naming_it(tmp_path):
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', 'dlc_60_wet', '--timeout', '2')
+    run.wait_for('20.0 % of')
+    pid = run.pid('arc_tvc_mpc')
+    stopped = time.monotonic()
+    os.kill(pid, signal.SIGSTOP)   # alive and matched, but silent
+    code, err = run.finish()
+    elapsed = time.monotonic() - stopped
+    print(f'failed {elapsed:.2f} s after the MPC stopped (timeout 2 s)')
+    kpis = assert_failed_run(out, code, err, 'within 2 s (publishers: ')
+    assert 'arc_tvc_mpc' in kpis['failure']
+    assert 2.0 <= elapsed < 2.0 + 5.0
+    assert_no_process_left(out)
+
+
+def test_sigkill_of_the_recorder_loses_at_most_about_a_second_and_the_bag_is_recovered(
+        tmp_path):
+    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_recorder')
+    assert_failed_run(out, code, err, 'arc_tvc_recorder killed by SIGKILL')
+    assert_no_process_left(out)
+    bag = out / 'bag'
+    assert (bag / f'bag.mcap{TRUNCATED_SUFFIX}').is_file()
+    assert is_finished(bag)
+    meta = read_metadata(bag)
+    states = [m for _, _, m in read_messages(bag, ['/vehicle/state'])]
+    assert meta['message_count'] == sum(1 for _ in read_messages(bag))
+    # Realtime log times are receive times: what was lost is the kill time minus the last.
+    t_last = meta['starting_time']['nanoseconds_since_epoch'] + meta['duration']['nanoseconds']
+    lost = (t_kill - t_last) * 1e-9
+    last = states[-1].header.stamp
+    print(f'recorder killed: {lost:.3f} s lost, {len(states)} states kept (the last at sim '
+          f'time {last.sec + last.nanosec * 1e-9:.3f} s)')
+    assert 0.0 <= lost <= 1.0 + 0.5
+    assert len(states) > 100
+    # scripts/recover_bag does the same on the truncated file by itself.
+    again = tmp_path / 'again'
+    again.mkdir()
+    shutil.copy(bag / 'metadata.yaml', again)
+    shutil.copy(bag / f'bag.mcap{TRUNCATED_SUFFIX}', again / 'bag.mcap')
+    proc = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'recover_bag'), str(again)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert f'{meta["message_count"]} messages kept' in proc.stdout
+    assert payloads(again) == payloads(bag)
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_sigint_and_sigterm_of_run_sil_stop_every_node_and_close_the_bag(tmp_path, sig):
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', 'dlc_60_wet')
+    run.wait_for('20.0 % of')
+    run.proc.send_signal(sig)
+    code, err = run.finish()
+    assert code == 128 + sig, err
+    assert 'interrupted' in err
+    assert_no_process_left(out)
+    status = json.loads((out / 'status.json').read_text())
+    assert status == {'status': 'interrupted', 'reason': signal.Signals(sig).name}
+    assert not (out / 'kpis.json').exists() and not (out / 'report.md').exists()
+    bag = out / 'bag'
+    assert is_finished(bag)
+    assert read_metadata(bag)['message_count'] == sum(1 for _ in read_messages(bag)) > 100
+
+
+def test_two_runs_on_different_domains_at_once_equal_a_run_alone(tmp_path):
+    scenario = load_scenario(short_scenario(tmp_path, 2.0))
+    base = 200 + 2 * (os.getpid() % 15)   # apart from the sessions' 100-199 (conftest.py)
+
+    errors = []
+
+    def run(name: str, domain: int) -> None:
+        out = tmp_path / name
+        try:
+            run_graph(node_parameters(scenario, CONFIG, bag=out / 'bag'), out,
+                      env={'ROS_DOMAIN_ID': str(domain)})
+        except Exception as exc:   # noqa: BLE001  (re-raised by the test thread below)
+            errors.append(exc)
+
+    run('alone', base)
+    threads = [threading.Thread(target=run, args=(f'parallel{i}', base + i)) for i in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
+    alone = payloads(tmp_path / 'alone' / 'bag')
+    for i in (0, 1):
+        together = payloads(tmp_path / f'parallel{i}' / 'bag')
+        assert compare_payloads(alone, together, DETERMINISTIC) == {
+            t: 'identical' for t in DETERMINISTIC}
+
+
+def test_bag_faults_count_rejections_per_field_and_watchdog_episodes_after_first_input(
+        tmp_path):
+    """A bag written by hand with the /diagnostics a realtime plant publishes."""
+    from rosbags.typesys import Stores, get_typestore
+
+    from arc_tvc_sim.bag import BagWriter, bag_faults
+    from arc_tvc_sim.recorder import message_definitions, qos_yaml
+
+    kind = 'diagnostic_msgs/msg/DiagnosticArray'
+    store = get_typestore(Stores.ROS2_JAZZY)
+    types = store.types
+    bag = BagWriter(tmp_path / 'bag', 1024, {})
+    cid = bag.add_topic('/diagnostics', kind, message_definitions([kind])[kind],
+                        qos_yaml(rc.diagnostics_qos()))
+
+    def diagnostics(t_s: float, stale: str, rejected: dict[str, int]) -> None:
+        values = [('steps', '1'), (f'stale/{rc.STEERING}', stale)]
+        values += [(f'rejected/{k}', str(v)) for k, v in rejected.items()]
+        status = types['diagnostic_msgs/msg/DiagnosticStatus'](
+            level=0, name='arc_tvc_plant', message='', hardware_id='arc_tvc',
+            values=[types['diagnostic_msgs/msg/KeyValue'](key=k, value=v) for k, v in values])
+        stamp = types['builtin_interfaces/msg/Time'](sec=0, nanosec=0)
+        msg = types[kind](header=types['std_msgs/msg/Header'](stamp=stamp, frame_id=''),
+                          status=[status])
+        bag.write(cid, round(t_s * 1e9), bytes(store.serialize_cdr(msg, kind)))
+
+    diagnostics(0.0, 'true', {})   # not yet received: start-up, no fallback
+    diagnostics(1.0, 'false', {})
+    diagnostics(1.5, 'true', {rc.STEERING: 3, f'{rc.STEERING}/delta_f': 2,
+                              f'{rc.STEERING}/header.stamp': 1})
+    diagnostics(1.75, 'false', {rc.STEERING: 3, f'{rc.STEERING}/delta_f': 2,
+                                f'{rc.STEERING}/header.stamp': 1})
+    diagnostics(3.0, 'true', {rc.STEERING: 4, f'{rc.STEERING}/delta_f': 3,
+                              f'{rc.STEERING}/header.stamp': 1})
+    diagnostics(4.0, 'true', {rc.STEERING: 4, f'{rc.STEERING}/delta_f': 3,
+                              f'{rc.STEERING}/header.stamp': 1})
+    bag.close()
+    faults = bag_faults(tmp_path / 'bag')
+    assert faults['rejected_inputs'] == {'plant': {'control/steering.delta_f': 3,
+                                                   'control/steering.header.stamp': 1}}
+    # 1.5 -> 1.75 s, and 3.0 s to the end of the bag (4.0 s).
+    assert faults['fallbacks'] == {'plant:stale control/steering': {
+        'count': 2, 'time_s': pytest.approx(0.25 + 1.0, abs=1e-12)}}
