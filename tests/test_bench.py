@@ -26,8 +26,11 @@ def test_quick_benchmark_produces_every_figure_finite(tmp_path):
                            '--out', str(out)], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     data = json.loads(out.read_text())
-    assert {'machine', 'mpc', 'allocator', 'plant', 'closed_loop', 'graph',
-            'realtime'} <= set(data)
+    assert {'machine', 'mpc', 'closed_loop_steps', 'allocator', 'plant', 'closed_loop',
+            'graph', 'realtime'} <= set(data)
+    assert {f'{c}@daqp' for c in ('afs', 'afs_ac', 'afs_tvc', 'afs_tvc_ac')} | {
+        'afs_tvc_ac@osqp'} <= set(data['closed_loop_steps'])
+    assert data['realtime']['stalls']['scheduler'] in ('fifo', 'default')
     assert set(data['realtime']['cpu_pct']) == {'arc_tvc_plant', 'arc_tvc_mpc',
                                                 'arc_tvc_allocator', 'arc_tvc_recorder'}
     assert data['realtime']['latency_ms']['n'] > 0
