@@ -16,7 +16,7 @@ from arc_tvc_mpc.core.model import (
     discretize,
     prediction_matrices,
 )
-from arc_tvc_mpc.core.mpc import CONFIGS, LinearMpc, MpcState, beta_bound
+from arc_tvc_mpc.core.mpc import CONFIGS, LinearMpc, MpcState, beta_bound, mz_bound
 from arc_tvc_mpc.core.reference import ReferencePath, dlc_path
 from arc_tvc_plant.core.vehicle import G
 
@@ -360,3 +360,51 @@ def test_frozen_channel_survives_reset_and_absent_channels_are_rejected(params, 
         LinearMpc(params, vehicle, 'afs_tvc', straight(20.0)).freeze_channel(1, 0.0)
     with pytest.raises(ValueError, match='channel 2 \\(delta_mz\\)'):
         LinearMpc(params, vehicle, 'afs', straight(20.0)).freeze_channel(2, None)
+
+
+def test_mz_bound_is_the_motor_envelope_or_the_friction_the_tires_have_left(vehicle):
+    veh = vehicle
+    # Below base speed, straight ahead: four motors at +-T_max on the half track.
+    assert mz_bound(veh, 20.0, 0.85, 0.0) == pytest.approx(2.0 * veh.track * veh.T_max / veh.r_w)
+    # Above base speed the motors run at constant power: T = T_max omega_base / omega.
+    u = 140.0 / 3.6
+    torque = veh.T_max * (veh.omega_base_rpm * math.pi / 30.0) / (u / veh.r_w)
+    assert mz_bound(veh, u, 0.85, 0.0) == pytest.approx(2.0 * veh.track * torque / veh.r_w)
+    # Cornering at 0.8 mu g: sqrt(1 - 0.8^2) = 0.6 of mu m g is left for F_x, lever track / 2.
+    mu = 0.5
+    assert mz_bound(veh, u, mu, 0.8 * mu * G / u) == pytest.approx(
+        0.5 * veh.track * mu * veh.m * G * 0.6)
+    # At (and beyond) the friction limit the drive has no yaw moment left.
+    assert mz_bound(veh, u, mu, -1.2 * mu * G / u) == 0.0
+
+
+@pytest.mark.parametrize('solver', SOLVERS)
+def test_yaw_moment_stays_within_what_motors_and_tires_can_deliver(params, vehicle, solver):
+    u, mu = 140.0 / 3.6, 0.85
+    p = with_solver(params, solver)
+    du_max = p.mz_rate_max * p.Ts
+
+    def run(mpc, r, steps, x0=0.0):
+        out = []
+        for k in range(steps):
+            res = mpc.step(MpcState(x=x0 + u * k * p.Ts, y=2.0, psi=0.0, vx=u, vy=0.0, r=r))
+            assert res.solved
+            out.append(abs(res.delta_mz))
+        return np.array(out)
+
+    # A 2 m offset asks for more yaw moment than the motors have above base speed ...
+    free = run(LinearMpc(dataclasses.replace(p, mz_limit='constant'), vehicle, 'afs_tvc',
+                         straight(u), mu=mu), 0.0, 30)
+    motors = mz_bound(vehicle, u, mu, 0.0)
+    assert free.max() > 1.15 * motors
+    # ... and never more than they have when the MPC knows it.
+    mpc = LinearMpc(p, vehicle, 'afs_tvc', straight(u), mu=mu)
+    mz = run(mpc, 0.0, 30)
+    assert np.all(mz <= motors * (1.0 + 1e-12))
+    # Near the friction limit the bound drops below the moment held: it falls at the rate limit.
+    r = 0.99 * mu * G / u
+    low = mz_bound(vehicle, u, mu, r)
+    mz_low = run(mpc, r, 6, x0=30 * u * p.Ts)
+    prev = np.concatenate([[mz[-1]], mz_low[:-1]])
+    assert np.all(mz_low <= np.maximum(low, prev - du_max) * (1.0 + 1e-12))
+    assert mz_low[-1] <= low * (1.0 + 1e-12) < mz[-1]

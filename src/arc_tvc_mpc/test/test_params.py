@@ -21,6 +21,7 @@ def test_unknown_key_names_file_and_key(tmp_path):
 @pytest.mark.parametrize('text, key', [('Np: 40\n', 'Np'), ('blocks: [60, 60]\n', 'blocks'),
                                        ('r_du: [1.0, 0.0, 1.0]\n', 'r_du'),
                                        ('beta_bound: eq28\n', 'beta_bound'),
+                                       ('mz_limit: motors\n', 'mz_limit'),
                                        ('slip_max_per_mu: 0.0\n', 'slip_max_per_mu'),
                                        ('yaw_rate_margin: -1.0\n', 'yaw_rate_margin'),
                                        ('envelope_stride: 0\n', 'envelope_stride'),

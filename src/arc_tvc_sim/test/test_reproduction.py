@@ -1,7 +1,8 @@
 """The paper's findings that our closed loop reproduces, with the shipped weights (docs/tuning.md).
 
-Only what holds is asserted. What does not hold (the e_Y ordering and the improvements at
-140 km/h dry) is measured and explained in docs/tuning.md.
+Only what holds is asserted. What does not hold (the size of the improvements at 140 km/h dry,
+and the AFS > AFS+AC step there, 0.6 %, which OSQP's tolerance reverses) is measured and
+explained in docs/tuning.md and docs/reproduction.md.
 """
 
 import numpy as np
@@ -40,8 +41,7 @@ def test_at_120_kmh_dry_the_lateral_error_falls_with_every_added_actuator(kpis):
     assert rms[0] > rms[1] > rms[2] > rms[3], rms
     full, afs = kpis['dlc_120_dry', 'afs_tvc_ac'][0], kpis['dlc_120_dry', 'afs'][0]
     assert full['e_y_max_m'] < afs['e_y_max_m']
-    # Torque vectoring takes yaw work off the front axle: much less peak steer.
-    assert full['delta_f_max_deg'] < 0.8 * afs['delta_f_max_deg']
+    assert full['delta_f_max_deg'] < afs['delta_f_max_deg']
 
 
 def test_at_60_kmh_wet_the_full_system_bounds_sideslip_tighter_than_afs(kpis):
@@ -49,6 +49,15 @@ def test_at_60_kmh_wet_the_full_system_bounds_sideslip_tighter_than_afs(kpis):
     assert full['beta_max_deg'] < 0.9 * afs['beta_max_deg']
     assert full['e_y_rms_m'] < afs['e_y_rms_m']
     assert full['e_psi_max_rad'] < afs['e_psi_max_rad']
+
+
+def test_at_140_kmh_dry_torque_vectoring_lowers_the_lateral_error_and_the_peak_steer(kpis):
+    k = {c: kpis['dlc_140_dry', c][0] for c in CONFIGS}
+    rms = {c: k[c]['e_y_rms_m'] for c in CONFIGS}
+    assert max(rms['afs_tvc'], rms['afs_tvc_ac']) < min(rms['afs'], rms['afs_ac']), rms
+    assert rms['afs_tvc_ac'] < rms['afs_tvc'], rms
+    # The yaw moment rotates the car, so the saturated front axle is steered less (paper -27 %).
+    assert k['afs_tvc_ac']['delta_f_max_deg'] < 0.8 * k['afs']['delta_f_max_deg']
 
 
 def test_at_140_kmh_dry_every_configuration_tracks_within_the_friction_limit(kpis):

@@ -30,7 +30,7 @@ from arc_tvc_mpc.core.params import MpcParams
 from arc_tvc_mpc.core.qp import DaqpQp, OsqpQp, QpSolution
 from arc_tvc_mpc.core.reference import ReferencePath
 from arc_tvc_mpc.core.speed import SpeedController
-from arc_tvc_plant.core.vehicle import G, VehicleParams
+from arc_tvc_plant.core.vehicle import G, VehicleParams, motor_torque_limit
 
 CONFIGS = ('afs', 'afs_ac', 'afs_tvc', 'afs_tvc_ac')
 """Actuator configurations: AFS, AFS+AC, AFS+TVC, AFS+TVC+AC."""
@@ -96,6 +96,33 @@ def beta_bound(mode: str, mu: float, vx: float) -> float:
     raise ValueError(f'beta_bound: unknown mode {mode!r}')
 
 
+def mz_bound(vehicle: VehicleParams, u: float, mu: float, r: float) -> float:
+    """Largest corrective yaw moment [N*m] the four motors and the tires can deliver now.
+
+    The smaller of the motor envelope at the wheel speed ``u / r_w`` (four motors at
+    ``+-T_lim``: ``2 track T_lim / r_w``, constant power above base speed) and the friction
+    the tires have left for longitudinal force at the steady lateral acceleration ``|r u|``:
+    with every tire at the same lateral utilization ``a = |r u| / (mu g)``, the longitudinal
+    forces sum to at most ``mu m g sqrt(1 - a^2)`` and their moment is at most
+    ``track / 2`` times that.
+
+    Parameters
+    ----------
+    vehicle : VehicleParams
+        Track, wheel radius, mass and the motor envelope (T_max, base speed).
+    u : float
+        Longitudinal speed [m/s].
+    mu : float
+        Road friction coefficient (> 0).
+    r : float
+        Yaw rate [rad/s].
+    """
+    t_lim = motor_torque_limit(abs(u) / vehicle.r_w, vehicle.T_max, vehicle.omega_base)
+    motor = 2.0 * vehicle.track * float(t_lim) / vehicle.r_w
+    a = min(abs(r * u) / (mu * G), 1.0)
+    return min(motor, 0.5 * vehicle.track * mu * vehicle.m * G * math.sqrt(1.0 - a * a))
+
+
 class LinearMpc:
     """Condensed linear MPC on the path-frame single-track model (eqs. 14-27).
 
@@ -141,6 +168,12 @@ class LinearMpc:
         self._u_max = u_max_all[ch]
         self._du_max = rate_all[ch] * p.Ts
         nb = len(p.blocks)
+        # Index of delta_mz in the decision vector when its bound follows mz_bound(), else None.
+        self._mz_k = (self.channels.index(2)
+                      if 2 in self.channels and p.mz_limit == 'envelope' else None)
+        # Largest normalized move from u_prev to the end of each block (the amplitude rows).
+        self._reach = (np.repeat(np.cumsum(p.blocks), nu)
+                       * np.tile(self._du_max / self._u_max, nb))
         self._nz = nz = nb * nu
         self._nv = nz + 1
         self._na = NX + nu
@@ -422,8 +455,15 @@ class LinearMpc:
             self._u[row:row + n] = bound - c0
             self._l[row + n:row + 2 * n] = -bound - c0
         amp = np.tile(self._u_prev / self._u_max, len(p.blocks))
-        self._l[nz:2 * nz] = -1.0 - amp
-        self._u[nz:2 * nz] = 1.0 - amp
+        lim = np.ones(self.nu)              # amplitude bounds now, normalized by u_max
+        if self._mz_k is not None:
+            lim[self._mz_k] = (mz_bound(self.vehicle, u, self._mu, state.r)
+                               / self._u_max[self._mz_k])
+        # A bound that falls faster than the rate limit can follow is met as fast as the rate
+        # allows (the hard rows stay feasible).
+        lim_rows = np.maximum(np.tile(lim, len(p.blocks)), np.abs(amp) - self._reach)
+        self._l[nz:2 * nz] = -lim_rows - amp
+        self._u[nz:2 * nz] = lim_rows - amp
         # A held channel does not move, so its amplitude rows are void (it may sit anywhere).
         self._l[nz:2 * nz][self._frozen_z] = -_INF
         self._u[nz:2 * nz][self._frozen_z] = _INF
@@ -450,8 +490,9 @@ class LinearMpc:
             predicted = self._roll(xi, plan, kappa)
             slack = max(float(np.max(np.abs(predicted[self._env_steps[-1], 2]))) - bmax, 0.0)
         # Clip the applied move onto the hard limits (the solvers meet them to a tolerance).
+        u_lim = lim_rows[:self.nu] * self._u_max
         u_cmd = np.clip(np.clip(plan[0], self._u_prev - self._du_max,
-                                self._u_prev + self._du_max), -self._u_max, self._u_max)
+                                self._u_prev + self._du_max), -u_lim, u_lim)
         for k, value in self._frozen.items():
             u_cmd[k] = value
         plan[0] = u_cmd

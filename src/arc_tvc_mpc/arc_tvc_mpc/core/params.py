@@ -80,6 +80,8 @@ class MpcParams:
     act on Delta u normalized by the largest move per step (rate limit * Ts), amplitude weights
     ``r_u`` on u normalized by its amplitude limit. Soft envelope: ``|alpha_f|, |alpha_r| <=
     slip_max_per_mu * mu`` [rad], ``|r| <= yaw_rate_margin * mu g / u`` and the sideslip bound.
+    ``mz_limit``: ``'envelope'`` bounds delta_mz by what the motors and the tires can deliver now
+    (:func:`arc_tvc_mpc.core.mpc.mz_bound`), ``'constant'`` by ``vehicle.mz_max``.
     """
 
     Ts: float = 0.02
@@ -88,7 +90,7 @@ class MpcParams:
     q_ey: float = 3.0
     q_epsi: float = 3.0
     r_du: tuple[float, float, float] = (1.0, 1.0, 1.0)
-    r_u: tuple[float, float, float] = (0.0, 0.01, 1.0)
+    r_u: tuple[float, float, float] = (0.0, 0.01, 0.01)
     slack_l1: float = 10.0
     slack_l2: float = 1.0e5
     beta_bound: Literal['eq27', 'eq26'] = 'eq27'
@@ -98,6 +100,7 @@ class MpcParams:
     envelope_stride: int = 8
     envelope_start: int = 12
     mz_rate_max: float = 40000.0
+    mz_limit: Literal['envelope', 'constant'] = 'envelope'
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
     project_window: float = 30.0

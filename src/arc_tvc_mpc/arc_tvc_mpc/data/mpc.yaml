@@ -6,7 +6,7 @@ blocks: [1, 1, 2, 3, 5, 8, 10, 15, 20]   # steps per move block (Delta u constan
 q_ey: 3.0               # 1/m^2, lateral error
 q_epsi: 3.0             # 1/rad^2, heading error
 r_du: [1.0, 1.0, 1.0]        # on (Delta u / (rate_max Ts))^2 per step
-r_u: [0.0, 0.01, 1.0]        # on (u / u_max)^2 per step (docs/tuning.md)
+r_u: [0.0, 0.01, 0.01]       # on (u / u_max)^2 per step (docs/tuning.md)
 slack_l1: 10.0          # linear weight of each envelope slack [1/rad] (docs/tuning.md)
 slack_l2: 1.0e+5        # quadratic weight of each envelope slack [1/rad^2]
 beta_bound: eq27        # eq27: atan(0.02 mu g); eq26: atan(0.025 mu g / vx^2) (near zero)
@@ -16,6 +16,7 @@ yaw_rate_margin: 1.0    # soft |r| <= yaw_rate_margin * mu g / u
 envelope_stride: 8      # slip and yaw-rate rows at every 8th predicted step
 envelope_start: 12      # first step of the slip and yaw-rate rows (k+12, k+20, ..., 0.24 s on)
 mz_rate_max: 40000.0    # N*m/s, corrective yaw moment rate
+mz_limit: envelope      # |delta_mz| <= motors at this speed, tire friction left (constant: mz_max)
 u_min: 2.0              # m/s, floor of the model speed (A has 1/u)
 relin_speed_tol: 0.2    # m/s, re-linearize when the speed moved more than this
 project_window: 30.0    # m, local search half-width of the path projection

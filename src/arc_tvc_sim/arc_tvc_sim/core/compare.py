@@ -118,10 +118,13 @@ def _evidence(scenario: Scenario, kpis: dict, logs: dict) -> list[str]:
     lines.append(f'- Yaw moment authority below base speed: {vehicle.mz_max:.0f} N*m; at '
                  f'{scenario.speed_kmh:.0f} km/h the motors run '
                  + (f'above base speed ({rpm:.0f} rpm > {vehicle.omega_base_rpm:.0f} rpm) and '
-                    f'give {vehicle.T_max * vehicle.omega_base / omega:.0f} N*m each.'
+                    f'give {vehicle.T_max * vehicle.omega_base / omega:.0f} N*m each'
                     if omega > vehicle.omega_base else
                     f'below base speed ({rpm:.0f} rpm <= {vehicle.omega_base_rpm:.0f} rpm) and '
-                    f'give their full {vehicle.T_max:.0f} N*m each.'))
+                    f'give their full {vehicle.T_max:.0f} N*m each')
+                 + '; the MPC plans with at most that and the moment the friction left by the '
+                 'lateral force allows (arc_tvc_mpc.core.mpc.mz_bound; docs/reproduction.md has '
+                 'what a yaw moment can give at the friction limit).')
     return lines
 
 
