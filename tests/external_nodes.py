@@ -3,8 +3,12 @@
 python external_nodes.py path Y          publish a straight nav_msgs/Path at y = Y
 python external_nodes.py steer DELTA [N]  replace the MPC: steer DELTA, no camber, no yaw
 moment, on every MPC tick (silent after N ticks)
-python external_nodes.py bad_steer N      beside the MPC: one bad steering command on each of
-the first N MPC ticks, cycling through BAD_STEER
+python external_nodes.py bad_steer N [S]  beside the MPC: one bad steering command on each of
+the first N MPC ticks, cycling through BAD_STEER; ready once S (default 2: the plant and the
+recorder) subscribers are matched, and a state publisher: it prints ``arc_tvc: ready
+external_bad_steering`` (ros_common.READY_LINE; test_graph_stack.wait_external_ready)
+
+The other two need no such line: the graph's nodes wait for them before they start.
 """
 
 import sys
@@ -62,12 +66,15 @@ class SteeringStack(Node):
 
 
 class BadSteering(Node):
-    def __init__(self, ticks: int) -> None:
+    def __init__(self, ticks: int, subscribers: int) -> None:
         super().__init__('external_bad_steering')
         self.ticks = ticks
         self.sent = 0
         self.steer = self.create_publisher(SteeringCommand, rc.STEERING, rc.reliable(rc.DEPTH))
-        self.create_subscription(VehicleState, rc.STATE, self.on_state, rc.reliable(rc.DEPTH))
+        state = self.create_subscription(VehicleState, rc.STATE, self.on_state,
+                                         rc.reliable(rc.DEPTH))
+        # Its first command goes out on the first state: both links must be up before that.
+        self.gate = rc.StartGate(self, [(self.steer, subscribers), (state, 1)], lambda: None)
 
     def on_state(self, msg: VehicleState) -> None:
         t_ns = rc.stamp_ns(msg.header)
@@ -97,7 +104,7 @@ def main() -> None:
     if kind == 'path':
         node = PathPlanner(value)
     elif kind == 'bad_steer':
-        node = BadSteering(int(value))
+        node = BadSteering(int(value), int(sys.argv[3]) if len(sys.argv) > 3 else 2)
     else:
         node = SteeringStack(value, int(sys.argv[3]) if len(sys.argv) > 3 else 0)
     executor = SingleThreadedExecutor()

@@ -120,3 +120,24 @@ def test_a_parameters_file_without_a_section_for_the_node_exits_2(tmp_path):
     proc = _run('run_plant', '--params', str(params))
     assert proc.returncode == 2
     assert f'{params}: <file>: no section for node arc_tvc_plant' in proc.stderr
+
+
+@pytest.mark.parametrize('script', ['run_plant', 'run_mpc', 'run_allocator'])
+def test_a_bad_fault_schedule_parameter_exits_2_naming_the_fault_key(script, tmp_path):
+    node = NODE_SCRIPTS[script]
+    params = _params_file(tmp_path, node,
+                          'faults: "motor_failures: [{wheel: rx, t: 1.0}]"')
+    proc = _run(script, '--params', str(params))
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        f"{script}: {params}: {node}.ros__parameters.faults.motor_failures[0].wheel: expected "
+        "one of ['fl', 'fr', 'rl', 'rr'], got 'rx'")
+
+
+def test_a_split_mu_fault_without_its_split_line_stops_the_plant(tmp_path):
+    params = _params_file(tmp_path, 'arc_tvc_plant', 'faults: "split_mu: {x: [10.0, 20.0], '
+                          'mu_left: 0.8, mu_right: 0.3}"')
+    proc = _run('run_plant', '--params', str(params))
+    assert proc.returncode == 2
+    assert (f'{params}: arc_tvc_plant.ros__parameters.split_line_x: a split-mu section needs '
+            'its split line') in proc.stderr

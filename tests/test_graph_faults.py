@@ -31,6 +31,7 @@ from arc_tvc_sim.bag import (
 )
 from arc_tvc_sim.core.scenario import load_scenario
 from arc_tvc_sim.graph import node_parameters, run_graph
+from arc_tvc_sim.sil import run_state
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -135,11 +136,13 @@ def assert_bag_closed_and_complete(bag: Path, t_kill: int) -> None:
 
 
 def kill_mid_run(tmp_path: Path, node: str) -> tuple[Path, int, int, str]:
-    """A 6 s realtime run of the short wet DLC with ``node`` SIGKILLed 2 s into it."""
+    """A 6 s realtime run of the short wet DLC with ``node`` SIGKILLed 2.4 s into it.
+
+    (At the plant's progress line of 40 %: simulated time, which in realtime trails the wall.)
+    """
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
-    run.wait_for('graph ready')
-    time.sleep(2.0)
+    run.wait_for(' 40.0 % of')
     pid = run.pid(node)
     t_kill = time.time_ns()
     os.kill(pid, signal.SIGKILL)
@@ -284,11 +287,42 @@ def test_sigint_and_sigterm_of_run_sil_stop_every_node_and_close_the_bag(tmp_pat
     assert 'interrupted' in err
     assert_no_process_left(out)
     status = json.loads((out / 'status.json').read_text())
-    assert status == {'status': 'interrupted', 'reason': signal.Signals(sig).name}
+    assert status == {'status': 'interrupted', 'reason': signal.Signals(sig).name,
+                      'pid': run.proc.pid}
     assert not (out / 'kpis.json').exists() and not (out / 'report.md').exists()
     bag = out / 'bag'
     assert is_finished(bag)
     assert read_metadata(bag)['message_count'] == sum(1 for _ in read_messages(bag)) > 100
+
+
+def test_sigkill_of_run_sil_stops_its_nodes_and_the_run_reads_as_killed(tmp_path):
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', 'dlc_60_wet')
+    run.wait_for('20.0 % of')
+    assert len(run_processes(out)) == 4
+    run.proc.kill()
+    run.finish()
+    # The kernel sends each node SIGTERM when run_sil dies (PR_SET_PDEATHSIG): they stop as
+    # on SIGINT, the recorder closing the bag.
+    deadline = time.monotonic() + 20.0
+    while run_processes(out) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert_no_process_left(out)
+    print(f'nodes gone {20.0 - (deadline - time.monotonic()):.2f} s after the SIGKILL')
+    bag = out / 'bag'
+    assert is_finished(bag)
+    assert read_metadata(bag)['message_count'] == sum(1 for _ in read_messages(bag)) > 100
+    status = json.loads((out / 'status.json').read_text())
+    assert status['status'] == 'running' and status['pid'] == run.proc.pid
+    state, reason = run_state(out)
+    assert state == 'killed' and f'pid {run.proc.pid}' in reason
+    # scripts/report reads the bag as a failed run, naming why.
+    proc = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'report'), str(bag)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert 'killed' in proc.stderr
+    kpis = json.loads((out / 'kpis.json').read_text())
+    assert kpis['run_status'] == 'failed' and kpis['failure'] == reason
 
 
 def test_two_runs_on_different_domains_at_once_equal_a_run_alone(tmp_path):
@@ -319,7 +353,7 @@ def test_two_runs_on_different_domains_at_once_equal_a_run_alone(tmp_path):
             t: 'identical' for t in DETERMINISTIC}
 
 
-def test_bag_faults_count_rejections_per_field_and_watchdog_episodes_after_first_input(
+def test_bag_faults_count_rejections_per_field_and_kind_and_watchdog_episodes(
         tmp_path):
     """A bag written by hand with the /diagnostics a realtime plant publishes."""
     from rosbags.typesys import Stores, get_typestore
@@ -347,18 +381,18 @@ def test_bag_faults_count_rejections_per_field_and_watchdog_episodes_after_first
 
     diagnostics(0.0, 'true', {})   # not yet received: start-up, no fallback
     diagnostics(1.0, 'false', {})
-    diagnostics(1.5, 'true', {rc.STEERING: 3, f'{rc.STEERING}/delta_f': 2,
-                              f'{rc.STEERING}/header.stamp': 1})
-    diagnostics(1.75, 'false', {rc.STEERING: 3, f'{rc.STEERING}/delta_f': 2,
-                                f'{rc.STEERING}/header.stamp': 1})
-    diagnostics(3.0, 'true', {rc.STEERING: 4, f'{rc.STEERING}/delta_f': 3,
-                              f'{rc.STEERING}/header.stamp': 1})
-    diagnostics(4.0, 'true', {rc.STEERING: 4, f'{rc.STEERING}/delta_f': 3,
-                              f'{rc.STEERING}/header.stamp': 1})
+    kinds = {rc.STEERING: 3, f'{rc.STEERING}/delta_f:nonfinite': 1,
+             f'{rc.STEERING}/delta_f:out_of_range': 1, f'{rc.STEERING}/header.stamp:stamp_old': 1}
+    diagnostics(1.5, 'true', kinds)
+    diagnostics(1.75, 'false', kinds)
+    kinds = {**kinds, rc.STEERING: 4, f'{rc.STEERING}/delta_f:nonfinite': 2}
+    diagnostics(3.0, 'true', kinds)
+    diagnostics(4.0, 'true', kinds)
     bag.close()
     faults = bag_faults(tmp_path / 'bag')
-    assert faults['rejected_inputs'] == {'plant': {'control/steering.delta_f': 3,
-                                                   'control/steering.header.stamp': 1}}
+    assert faults['rejected_inputs'] == {'plant': {
+        'control/steering.delta_f:nonfinite': 2, 'control/steering.delta_f:out_of_range': 1,
+        'control/steering.header.stamp:stamp_old': 1}}
     # 1.5 -> 1.75 s, and 3.0 s to the end of the bag (4.0 s).
     assert faults['fallbacks'] == {'plant:stale control/steering': {
         'count': 2, 'time_s': pytest.approx(0.25 + 1.0, abs=1e-12)}}

@@ -7,15 +7,17 @@ from collections import Counter
 
 import numpy as np
 import pytest
+import yaml
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 
-from arc_tvc_plant.core.vehicle import load_vehicle
-from arc_tvc_sim.bag import bag_to_log
+from arc_tvc_plant.core.vehicle import WHEELS, load_vehicle
+from arc_tvc_sim.bag import bag_to_log, read_messages
 from arc_tvc_sim.core.harness import run_closed_loop
 from arc_tvc_sim.core.kpis import compute_kpis
-from arc_tvc_sim.core.scenario import load_scenario
+from arc_tvc_sim.core.scenario import load_scenario, scenario_dir
+from arc_tvc_sim.graph import node_parameters, run_graph
 from arc_tvc_sim.sil import run_sil
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -26,7 +28,7 @@ RUN_KEYS = {'git_revision', 'exec_time', 'backend', 'mode', 'wall_time_s', 'run_
             'failure'}   # not results
 
 
-@pytest.fixture(scope='module', params=['dlc_60_wet', 'dlc_140_dry'])
+@pytest.fixture(scope='module', params=['dlc_60_wet', 'dlc_140_dry', 'dlc_60_wet_rl_motor_fail'])
 def scenario(request):
     return request.param
 
@@ -91,15 +93,7 @@ def test_bag_opens_with_the_mcap_reader_and_decodes_every_message(run, scenario)
 
 def test_lockstep_log_equals_the_in_process_harness(run, harness):
     out, _ = run
-    log = bag_to_log(out / 'bag')
-    assert log['t'].shape == harness.log['t'].shape
-    for name, ref in harness.log.items():
-        if name in TIMING_COLUMNS:
-            np.testing.assert_array_equal(np.isnan(log[name]), np.isnan(ref), err_msg=name)
-            continue
-        np.testing.assert_allclose(np.asarray(log[name], dtype=float),
-                                   np.asarray(ref, dtype=float), rtol=0.0, atol=1e-9,
-                                   err_msg=name)
+    assert_log_equals(bag_to_log(out / 'bag'), harness.log)
 
 
 def test_kpis_from_the_bag_equal_those_of_the_in_process_harness(run, harness, scenario):
@@ -109,6 +103,62 @@ def test_kpis_from_the_bag_equal_those_of_the_in_process_harness(run, harness, s
     kpis = json.loads((out / 'kpis.json').read_text())
     assert {k: v for k, v in kpis.items() if k not in RUN_KEYS} == {
         k: v for k, v in json.loads(json.dumps(ref)).items() if k not in RUN_KEYS}
+
+
+def assert_log_equals(log, ref) -> None:
+    assert log['t'].shape == ref['t'].shape
+    for name, value in ref.items():
+        if name in TIMING_COLUMNS:
+            np.testing.assert_array_equal(np.isnan(log[name]), np.isnan(value), err_msg=name)
+            continue
+        np.testing.assert_allclose(np.asarray(log[name], dtype=float),
+                                   np.asarray(value, dtype=float), rtol=0.0, atol=1e-9,
+                                   err_msg=name)
+
+
+def test_the_graph_applies_the_scenario_faults_and_its_kpis_list_them(run, scenario):
+    out, result = run
+    sc = load_scenario(scenario)
+    kpis = result['kpis']
+    assert not kpis['spin_out']
+    assert [(f['type'], f['wheel'], f['t_s']) for f in kpis['faults']] == [
+        ('motor_failure', f.wheel, f.t) for f in sc.faults.motor_failures]
+    # The allocator marks the failed motor from its time on, the plant's motor gives nothing.
+    failed = {f.wheel: f.t for f in sc.faults.motor_failures}
+    commands = [(t * 1e-9, m) for _, t, m in read_messages(out / 'bag',
+                                                           ['/control/wheel_command'])]
+    for i, wheel in enumerate(WHEELS):
+        t_fail = failed.get(wheel, np.inf)
+        assert [m.failed[i] for _, m in commands] == [t >= t_fail - 1e-9 for t, _ in commands]
+    log = bag_to_log(out / 'bag')
+    for wheel, t_fail in failed.items():
+        after = log['t'] >= t_fail - 1e-9
+        assert after.sum() > 100
+        assert np.all(log['torque_cmd'][after, WHEELS.index(wheel)] == 0.0)
+        assert np.all(log['motor_torque'][after, WHEELS.index(wheel)] == 0.0)
+
+
+def test_every_kind_of_fault_in_the_graph_equals_the_in_process_harness(tmp_path):
+    """A motor failure, a stuck camber, a split-mu section and a mu step, in 3 s."""
+    data = yaml.safe_load((scenario_dir() / 'dlc_60_wet.yaml').read_text())
+    data.update(name='all_faults', duration=3.0, faults={
+        'motor_failures': [{'wheel': 'fr', 't': 1.0}], 'camber_stuck': {'t': 1.5},
+        'split_mu': {'x': [5.0, 25.0], 'mu_left': 0.5, 'mu_right': 0.3},
+        'mu_step': {'x': 30.0, 'mu': 0.4}})
+    path = tmp_path / 'all_faults.yaml'
+    path.write_text(yaml.safe_dump(data))
+    sc = load_scenario(path)
+    run_graph(node_parameters(sc, CONFIG, bag=tmp_path / 'bag'), tmp_path)
+    ref = run_closed_loop(sc, CONFIG).log
+    # Each fault acts (in process): the camber is held, the FR motor off, and before either
+    # the road alone makes the run differ from the nominal one.
+    held, off = ref['t'] >= 1.5, ref['t'] >= 1.0
+    assert np.ptp(ref['gamma'][~held]) > 0.0 and np.ptp(ref['gamma'][held]) == 0.0
+    assert np.all(ref['motor_torque'][off, 1] == 0.0)
+    nominal = run_closed_loop(sc.nominal(), CONFIG).log
+    assert np.all(nominal['motor_torque'][off, 1] != 0.0)
+    assert np.any(ref['fy'][~off] != nominal['fy'][~off])
+    assert_log_equals(bag_to_log(tmp_path / 'bag'), ref)
 
 
 def test_invalid_parameter_stops_the_node_naming_it():

@@ -1,9 +1,11 @@
 """The graph as part of a larger stack: determinism, replay, external nodes, realtime, failures."""
 
 import contextlib
+import select
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +36,8 @@ def short_scenario(tmp_path: Path, duration: float, name: str = 'short_wet') -> 
 @contextlib.contextmanager
 def external(*args: str):
     """An external node process (tests/external_nodes.py) for the duration of the block."""
-    proc = subprocess.Popen([sys.executable, str(EXTERNAL), *args])
+    proc = subprocess.Popen([sys.executable, str(EXTERNAL), *args], stdout=subprocess.PIPE,
+                            text=True)
     try:
         yield proc
     finally:
@@ -46,6 +49,17 @@ def external(*args: str):
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait(timeout=10)
+
+
+def wait_external_ready(proc: subprocess.Popen, timeout: float = 60.0) -> None:
+    """Block until the external node prints that its endpoints are matched."""
+    deadline = time.monotonic() + timeout
+    while True:
+        left = deadline - time.monotonic()
+        assert left > 0 and proc.poll() is None, 'the external node never got matched'
+        if select.select([proc.stdout], [], [], min(left, 0.5))[0]:
+            if proc.stdout.readline().startswith(rc.READY_LINE):
+                return
 
 
 @pytest.fixture(scope='module')

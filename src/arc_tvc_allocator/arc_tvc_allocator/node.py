@@ -19,6 +19,7 @@ from arc_tvc_allocator.core.params import load_allocator_params
 from arc_tvc_msgs.msg import VehicleState, WheelCommand, YawMomentDemand
 from arc_tvc_plant import ros_common as rc
 from arc_tvc_plant.core.config import require
+from arc_tvc_plant.core.faults import FaultManager
 from arc_tvc_plant.core.validate import (
     COMMAND_FRAME,
     STATE_FRAME,
@@ -43,16 +44,16 @@ class AllocatorNodeParams:
     allocator_file: str = d('allocator.yaml (empty: the shipped one)', '')
     vehicle_file: str = d('vehicle.yaml (empty: the shipped one)', '')
     torque_vectoring: bool = d('false for configurations without TVC: equal-split drive', True)
-    failed: tuple[bool, bool, bool, bool] = d('failed motors FL, FR, RL, RR',
-                                              (False, False, False, False))
     observers: int = d('extra subscribers (recorders) each output must have before start', 0)
     stale_periods: float = d('realtime: an input older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    faults: str = d(rc.FAULTS_TEXT, '')
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        rc.parse_faults(self.faults)
         for name in ('tick_hz', 'mpc_hz', 'stale_periods', 'deadline_factor'):
             require(getattr(self, name) > 0.0, name, 'must be positive')
         ratio = self.tick_hz / self.mpc_hz
@@ -86,7 +87,8 @@ class AllocatorNode(Node):
         self.vehicle = load_vehicle(p.vehicle_file or None)
         self.allocator = Allocator(load_allocator_params(p.allocator_file or None),
                                    self.vehicle, p.torque_vectoring)
-        self.failed = np.array(p.failed, dtype=bool)
+        # What the car's fault manager tells the allocator: the failed motors, every step.
+        self.fault_manager = FaultManager(rc.parse_faults(p.faults))
         self.mpc_ns = rc.period_ns(p.mpc_hz)
         self.lockstep = p.mode == 'lockstep'
         period = 1.0 / p.tick_hz
@@ -185,10 +187,11 @@ class AllocatorNode(Node):
 
     def _step(self, msg: VehicleState, mz: float, fx: float) -> None:
         start = rc.wall()
-        result = self.allocator.step(mz, fx, allocator_state(msg), self.failed)
+        failed = self.fault_manager.failed_motors(rc.stamp_ns(msg.header) * 1e-9)
+        result = self.allocator.step(mz, fx, allocator_state(msg), failed=failed)
         header = Header(stamp=msg.header.stamp, frame_id='base_link')
         self.step_stamp = msg.header.stamp
-        self.pub.publish(wheel_message(header, result, mz, fx, self.failed))
+        self.pub.publish(wheel_message(header, result, mz, fx, failed))
         self.monitor.record(rc.wall() - start, msg.header.stamp)
 
 

@@ -31,6 +31,7 @@ from arc_tvc_msgs.msg import (
 )
 from arc_tvc_plant import ros_common as rc
 from arc_tvc_plant.core.config import ConfigError, require
+from arc_tvc_plant.core.faults import FaultManager
 from arc_tvc_plant.core.validate import (
     PATH_FRAME,
     STATE_FRAME,
@@ -42,6 +43,9 @@ from arc_tvc_plant.core.validate import (
 from arc_tvc_plant.core.vehicle import load_vehicle
 
 d = rc.describe
+
+CAMBER = 1
+"""Input channel of the rear camber (LinearMpc.freeze_channel numbering)."""
 
 
 @dataclass(frozen=True)
@@ -64,10 +68,12 @@ class MpcNodeParams:
     stale_periods: float = d('realtime: a state older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    faults: str = d(rc.FAULTS_TEXT, '')
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        rc.parse_faults(self.faults)
         require(self.config in CONFIGS, 'config', f'expected one of {list(CONFIGS)}')
         require(self.speed > 0.0, 'speed', 'must be positive')
         for name in ('mpc_hz', 'tick_hz', 'stale_periods', 'deadline_factor'):
@@ -122,6 +128,9 @@ class MpcNode(Node):
         self.tick_ns = rc.period_ns(p.tick_hz)
         self.mpc_ns = rc.period_ns(p.mpc_hz)
         self.mpc: LinearMpc | None = None
+        # What the car's fault manager tells the MPC: the stuck camber angle, once.
+        self.fault_manager = FaultManager(rc.parse_faults(p.faults))
+        self.camber_held: float | None = None
         self.lockstep = p.mode == 'lockstep'
         period = 1.0 / p.mpc_hz
         self.monitor = rc.StepMonitor(self, period, self._stamp)
@@ -169,6 +178,8 @@ class MpcNode(Node):
 
     def _set_path(self, path: ReferencePath) -> None:
         self.mpc = LinearMpc(self.params, self.vehicle, self.p.config, path)
+        if self.camber_held is not None:   # the actuator is still stuck on the new path
+            self.mpc.freeze_channel(CAMBER, self.camber_held)
 
     def _on_path(self, msg: Path) -> None:
         # A rejected path leaves the one followed so far (or none: no step before a valid one).
@@ -219,6 +230,10 @@ class MpcNode(Node):
                                    throttle_duration_sec=1.0)
             return
         start = rc.wall()
+        hold = self.fault_manager.camber_hold(rc.stamp_ns(msg.header) * 1e-9, msg.gamma_r)
+        if hold is not None and CAMBER in self.mpc.channels:
+            self.camber_held = hold
+            self.mpc.freeze_channel(CAMBER, hold)
         state = MpcState(x=msg.x, y=msg.y, psi=msg.yaw, vx=msg.vx, vy=msg.vy, r=msg.yaw_rate)
         result = self.mpc.step(state, mu=msg.mu_estimate)
         header = Header(stamp=msg.header.stamp, frame_id='base_link')

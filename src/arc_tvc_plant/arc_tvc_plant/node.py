@@ -25,6 +25,7 @@ from arc_tvc_plant import ros_common as rc
 from arc_tvc_plant.core.config import require
 from arc_tvc_plant.core.params import load_plant_params
 from arc_tvc_plant.core.plant import Measurement, Plant, Truth
+from arc_tvc_plant.core.road import RoadFriction
 from arc_tvc_plant.core.validate import (
     COMMAND_FRAME,
     StampGuard,
@@ -66,10 +67,15 @@ class PlantNodeParams:
     fallback_hold: float = d('realtime: stale steer is held this long [s], then zeroed', 0.5)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    faults: str = d(rc.FAULTS_TEXT, '')
+    split_line_x: tuple[float, ...] = d('split_mu: ground X of the split line, increasing [m]',
+                                        ())
+    split_line_y: tuple[float, ...] = d('split_mu: ground Y of the split line [m]', ())
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        self.road()
         require(self.speed > 0.0, 'speed', 'must be positive')
         require(0.05 <= self.mu <= 1.5, 'mu', 'must be in [0.05, 1.5]')
         require(self.duration >= 0.0, 'duration', 'must not be negative')
@@ -84,6 +90,18 @@ class PlantNodeParams:
                      'fallback_hold'):
             require(getattr(self, name) >= 0.0, name, 'must not be negative')
         require(self.observers >= 0, 'observers', 'must not be negative')
+
+    def road(self) -> RoadFriction | None:
+        """The road friction map of ``faults`` (None: uniform ``mu``); ValueError if invalid."""
+        faults = rc.parse_faults(self.faults)
+        if not faults.road_changes:
+            return None
+        line = (np.array(self.split_line_x), np.array(self.split_line_y)) if (
+            faults.split_mu is not None and self.split_line_x) else (None, None)
+        try:
+            return RoadFriction(self.mu, faults, *line)
+        except ValueError as exc:
+            raise ValueError(f'split_line_x: {str(exc).partition(": ")[2]}') from exc
 
     @property
     def steps_per_tick(self) -> int:
@@ -109,6 +127,10 @@ def build_plant(p: PlantNodeParams) -> Plant:
                                                                      **overrides))
     plant = Plant(params, dt=1.0 / p.plant_hz, mu=p.mu)
     plant.reset(p.speed, p.x0, p.y0, p.psi0)
+    road = p.road()
+    if road is not None:
+        plant.set_road(road)
+    plant.set_faults(rc.parse_faults(p.faults))
     return plant
 
 
@@ -240,6 +262,12 @@ class PlantNode(Node):
         if self.p.mode == 'lockstep' and self.gate.ready:
             self._try_advance()
 
+    def _progress(self) -> None:
+        # About every 10 % of the run, in both modes: graph.py and the tests follow the run.
+        n = self.p.n_ticks
+        if n and self.k % max(1, n // 10) == 0:
+            print(f'{rc.PROGRESS_LINE} {self.k / n:.3f}', flush=True)
+
     def _finish(self) -> None:
         # The final /diagnostics of the run: a lockstep run may end between two 1 Hz ones.
         self.monitor.publish_diagnostics()
@@ -280,9 +308,8 @@ class PlantNode(Node):
             self.plant.step(u)
         self.monitor.record(rc.wall() - start)
         self.k += 1
+        self._progress()
         n = self.p.n_ticks
-        if n and self.k % max(1, n // 10) == 0:
-            print(f'{rc.PROGRESS_LINE} {self.k / n:.3f}', flush=True)
         if n and self.k >= n:
             self.pub_clock.publish(ClockMsg(clock=self._now_stamp()))
             self._finish()
@@ -333,6 +360,7 @@ class PlantNode(Node):
         self.k += 1
         self._publish_state()
         self.monitor.record(rc.wall() - start)
+        self._progress()
         if self.p.n_ticks and self.k >= self.p.n_ticks:
             self.rt_timer.cancel()
             self._finish()

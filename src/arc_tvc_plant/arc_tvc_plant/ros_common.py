@@ -17,6 +17,7 @@ from collections.abc import Callable
 
 import numpy as np
 import rclpy
+import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
@@ -29,7 +30,8 @@ from std_msgs.msg import Header
 
 from arc_tvc_msgs.msg import StepTiming
 from arc_tvc_plant.core.config import ConfigError, from_mapping, require
-from arc_tvc_plant.core.validate import Rejections, SimClock
+from arc_tvc_plant.core.faults import Faults, faults_from_mapping
+from arc_tvc_plant.core.validate import Reason, Rejections, SimClock
 
 # Topic names (relative ones follow the node namespace), docs/interfaces.md.
 CLOCK = '/clock'
@@ -120,6 +122,29 @@ def read_parameters(node: Node, cls: type):
             value = list(value)
         values[f.name] = value
     return from_mapping(cls, values, f'parameters of node {node.get_fully_qualified_name()}')
+
+
+FAULTS_TEXT = ('fault schedule: YAML of the faults: mapping of a scenario (docs/faults.md; '
+               'empty: none)')
+"""Description of the ``faults`` parameter of the plant, MPC and allocator nodes."""
+
+
+def parse_faults(text: str) -> Faults:
+    """The :class:`~arc_tvc_plant.core.faults.Faults` of the ``faults`` parameter (YAML text).
+
+    graph.py writes it as ``yaml.safe_dump(scenario.faults.to_mapping())``. Raises
+    ``ValueError('faults...: <what>')`` for validate(), which names the node.
+    """
+    try:
+        data = yaml.safe_load(text) if text.strip() else {}
+    except yaml.YAMLError as exc:
+        raise ValueError(f'faults: invalid YAML ({getattr(exc, "problem", exc)})') from exc
+    if not isinstance(data, dict):
+        raise ValueError(f'faults: expected a YAML mapping, got {text!r}')
+    try:
+        return faults_from_mapping(data, 'faults')
+    except ConfigError as exc:
+        raise ValueError(str(exc).removeprefix('faults: ')) from exc
 
 
 def check_mode(mode: str) -> None:
@@ -321,8 +346,8 @@ class StepMonitor:
             self._node.get_logger().info(f'{topic} fresh again: fallback ended')
         self.publish_diagnostics()
 
-    def reject(self, topic: str, reason: str) -> None:
-        """Count a rejected message on ``topic`` (reason naming the field) and log it."""
+    def reject(self, topic: str, reason: Reason) -> None:
+        """Count a rejected message on ``topic`` by field and kind, and log it."""
         self.rejections.add(topic, reason)
         self._node.get_logger().warn(f'{topic}: message rejected ({reason})',
                                      throttle_duration_sec=1.0)

@@ -13,12 +13,12 @@ from arc_tvc_plant.core.faults import (
     Faults,
     MotorFailure,
     MuStep,
-    RoadFriction,
     SplitMu,
     faults_from_mapping,
 )
 from arc_tvc_plant.core.params import load_plant_params
 from arc_tvc_plant.core.plant import Plant
+from arc_tvc_plant.core.road import RoadFriction
 from arc_tvc_plant.core.tire import tire_forces
 
 DRIVE = np.array([0.0, 0.0, 80.0, 80.0, 80.0, 80.0])

@@ -9,6 +9,7 @@ from arc_tvc_plant.core.validate import (
     LIMIT_TOLERANCE,
     MIN_SEGMENT,
     STATE_RANGES,
+    Reason,
     Rejections,
     SimClock,
     StampGuard,
@@ -161,17 +162,49 @@ def test_a_bad_path_is_rejected_naming_the_pose():
             == 'poses[3].pose.position: the path turns back (>= 90 deg)')
 
 
-def test_rejections_are_counted_per_topic_and_field_with_the_last_reason():
+GUARD = StampGuard(slack_ns=10_000_000)
+GUARD.accept(100_000_000)
+
+
+@pytest.mark.parametrize('reason, field, kind', [
+    (steering_reason(math.nan, VEHICLE), 'delta_f', 'nonfinite'),
+    (steering_reason(0.9, VEHICLE), 'delta_f', 'out_of_range'),
+    (torque_reason([0.0, 0.0, math.inf, 0.0], VEHICLE), 'torque[2]', 'nonfinite'),
+    (torque_reason([0.0] * 3, VEHICLE), 'torque', 'wrong_size'),
+    (yaw_moment_reason(0.0, -1.0e5, VEHICLE), 'fx_demand', 'out_of_range'),
+    (frame_reason('map', 'base_link'), 'header.frame_id', 'wrong_frame'),
+    (GUARD.reason(80_000_000, now_ns=100_000_000), 'header.stamp', 'stamp_old'),
+    (GUARD.reason(200_000_000, now_ns=100_000_000), 'header.stamp', 'stamp_future'),
+    (state_reason({**valid_state(), 'mu_estimate': 2.0}, VEHICLE.delta_max, VEHICLE.gamma_max),
+     'mu_estimate', 'out_of_range'),
+    (path_reason([0.0], [0.0]), 'poses', 'wrong_size'),
+    (path_reason([0.0, 1.0, 1.0], [0.0, 0.0, 0.0]), 'poses[2].pose.position', 'short_segment'),
+    (path_reason([0.0, 1.0, 0.5], [0.0, 0.0, 0.1]), 'poses[2].pose.position', 'turns_back'),
+])
+def test_every_reason_carries_its_field_and_kind(reason, field, kind):
+    assert (reason.field, reason.kind) == (field, kind)
+    assert reason.startswith(f'{field}: ')
+
+
+def test_a_reason_of_an_unknown_kind_is_a_programming_error():
+    with pytest.raises(ValueError, match='unknown rejection kind'):
+        Reason('delta_f', 'odd', 'x')
+
+
+def test_rejections_are_counted_per_topic_field_and_kind_with_the_last_reason():
     rejections = Rejections()
-    rejections.add('control/steering', 'delta_f: not finite')
-    rejections.add('control/steering', 'delta_f: 0.9 rad beyond the 0.524 rad actuator limit')
-    rejections.add('control/steering', 'header.frame_id: expected base_link, got map')
-    rejections.add('vehicle/state', 'vx: not finite')
-    assert rejections.total == 4
+    rejections.add('control/steering', steering_reason(math.nan, VEHICLE))
+    rejections.add('control/steering', steering_reason(math.inf, VEHICLE))
+    rejections.add('control/steering', steering_reason(0.9, VEHICLE))
+    rejections.add('control/steering', frame_reason('map', 'base_link'))
+    rejections.add('vehicle/state', state_reason({**valid_state(), 'vx': math.nan},
+                                                 VEHICLE.delta_max, VEHICLE.gamma_max))
+    assert rejections.total == 5
     assert dict(rejections.values()) == {
-        'rejected/control/steering': '3', 'rejected/vehicle/state': '1',
-        'rejected/control/steering/delta_f': '2',
-        'rejected/control/steering/header.frame_id': '1',
-        'rejected/vehicle/state/vx': '1',
+        'rejected/control/steering': '4', 'rejected/vehicle/state': '1',
+        'rejected/control/steering/delta_f:nonfinite': '2',
+        'rejected/control/steering/delta_f:out_of_range': '1',
+        'rejected/control/steering/header.frame_id:wrong_frame': '1',
+        'rejected/vehicle/state/vx:nonfinite': '1',
         'last_rejected/control/steering': 'header.frame_id: expected base_link, got map',
         'last_rejected/vehicle/state': 'vx: not finite'}

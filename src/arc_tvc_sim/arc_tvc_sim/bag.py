@@ -287,8 +287,9 @@ def bag_faults(bag_dir: str | Path) -> dict[str, dict]:
     """Rejected inputs and watchdog fallbacks of a recorded run, from its /diagnostics.
 
     ``rejected_inputs``: per node that rejected any (``plant``, ``mpc``, ``allocator``),
-    ``'<topic>.<field>'`` -> messages rejected, from its last /diagnostics
-    (``rejected/<topic>/<field>``; the diagnostics count per field, not per reason).
+    ``'<topic>.<field>:<kind>'`` -> messages rejected (kinds:
+    :data:`arc_tvc_plant.core.validate.KINDS`), from its last /diagnostics
+    (``rejected/<topic>/<field>:<kind>``).
     ``fallbacks``: per ``'<node>:stale <topic>'``, ``{'count', 'time_s'}`` of the watchdog's
     fallback for that input (realtime): an episode lasts from a /diagnostics with
     ``stale/<topic>: true`` (published at once on each change) to the next ``false``, or to
@@ -329,10 +330,11 @@ def bag_faults(bag_dir: str | Path) -> dict[str, dict]:
     for node, values in last.items():
         counts = {}
         for key, value in values.items():
-            # rejected/<topic> (a total) and rejected/<topic>/<field>; topics hold slashes.
-            topic, _, field = key.removeprefix('rejected/').rpartition('/')
+            # rejected/<topic> (a total) and rejected/<topic>/<field>:<kind>; topics hold
+            # slashes, fields dots.
+            topic, _, reason = key.removeprefix('rejected/').rpartition('/')
             if key.startswith('rejected/') and topic in TOPICS:
-                counts[f'{topic}.{field}'] = int(value)
+                counts[f'{topic}.{reason}'] = int(value)
         if counts:
             rejected[node] = counts
     return {'rejected_inputs': rejected, 'fallbacks': fallbacks}

@@ -10,6 +10,7 @@ process cleanly at the end, on a failure, on the death of a node and on SIGINT/S
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import os
 import signal
 import subprocess
@@ -24,6 +25,7 @@ import yaml
 
 from arc_tvc_plant.core.config import ConfigError, from_mapping, read_yaml
 from arc_tvc_plant.ros_common import DONE_LINE, PROGRESS_LINE, READY_LINE, START_LINE
+from arc_tvc_sim.core.harness import reference_path, road_friction
 from arc_tvc_sim.core.scenario import Scenario, check_config
 
 NODES = {'arc_tvc_recorder': 'arc_tvc_sim.recorder', 'arc_tvc_mpc': 'arc_tvc_mpc.node',
@@ -34,9 +36,35 @@ DRIVERS = ('arc_tvc_plant', 'arc_tvc_replay')
 """The node that paces a run (started by the start line; its exit ends the run)."""
 
 
+RT_PRIORITIES = {'arc_tvc_plant': 80, 'arc_tvc_allocator': 80, 'arc_tvc_mpc': 70}
+"""SCHED_FIFO priorities of the nodes in realtime mode (:func:`node_parameters`): the plant and
+the allocator, in series on the state-to-actuation path, above the MPC (its output is needed a
+period later); the recorder keeps the default scheduler. A node not permitted SCHED_FIFO warns
+and runs with the default scheduler."""
+
 FAULT_GRACE = 2.0
 """Realtime: after a node died, the others run this long [s, wall] before the run is stopped,
 so that their watchdogs' fallbacks act and their /diagnostics (1 Hz) report it into the bag."""
+
+
+PR_SET_PDEATHSIG = 1
+"""prctl(2) option: the signal the kernel sends a process when its parent dies."""
+_LIBC = ctypes.CDLL(None, use_errno=True)
+
+
+def _die_with_parent(parent: int) -> Callable[[], None]:
+    """``preexec_fn`` of a node: SIGTERM when the process that started it dies (Linux).
+
+    The nodes run in their own sessions (a Ctrl-C of the terminal goes to the graph, which
+    stops them in order), so without this a graph killed by SIGKILL would leave them running.
+    SIGTERM stops a node as SIGINT does (the recorder closes its bag). The signal follows the
+    *thread* that forked the child: start a graph from the thread that outlives its run.
+    """
+    def preexec() -> None:
+        _LIBC.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+        if os.getppid() != parent:   # the parent died before the prctl
+            os._exit(1)
+    return preexec
 
 
 class GraphError(RuntimeError):
@@ -84,7 +112,11 @@ def node_parameters(scenario: Scenario, config: str, mode: str = 'lockstep',
     """ROS parameters of every node for ``scenario`` and ``config`` (params-file layout).
 
     With ``bag`` (a directory that must not exist) the recorder runs and every other node waits
-    for it to be matched before the start.
+    for it to be matched before the start. The scenario's faults go to the plant, the MPC and
+    the allocator as one YAML string (``faults``), with the split line of a split-mu section
+    for the plant (the path's centreline, as :func:`~arc_tvc_sim.core.harness.road_friction`
+    gives the in-process plant). In realtime every node but the recorder gets its
+    :data:`RT_PRIORITIES` ``sched_priority``.
     """
     check_config(config)
     record = bag is not None
@@ -93,7 +125,9 @@ def node_parameters(scenario: Scenario, config: str, mode: str = 'lockstep',
               if value is not None}
     observers = 1 if record else 0
     path = 'dlc' if scenario.path.type == 'dlc' else scenario.path.file
-    common = {'mode': mode, 'observers': observers, 'use_sim_time': mode == 'lockstep'}
+    common = {'mode': mode, 'observers': observers, 'use_sim_time': mode == 'lockstep',
+              'faults': yaml.safe_dump(scenario.faults.to_mapping()) if scenario.faults.any
+              else ''}
     plant = {**common, **limits, 'speed': scenario.speed, 'mu': scenario.mu,
              'x0': scenario.initial.x, 'y0': scenario.initial.y, 'psi0': scenario.initial.psi,
              'duration': scenario.duration, 'plant_hz': r.plant_hz, 'tick_hz': r.allocator_hz,
@@ -103,7 +137,13 @@ def node_parameters(scenario: Scenario, config: str, mode: str = 'lockstep',
            'mpc_hz': r.mpc_hz, 'tick_hz': r.allocator_hz}
     allocator = {**common, 'tick_hz': r.allocator_hz, 'mpc_hz': r.mpc_hz,
                  'torque_vectoring': 'tvc' in config}
+    if scenario.faults.split_mu is not None:
+        road = road_friction(scenario, reference_path(scenario))
+        plant.update(split_line_x=road.line_x.tolist(), split_line_y=road.line_y.tolist())
     params = {'arc_tvc_plant': plant, 'arc_tvc_mpc': mpc, 'arc_tvc_allocator': allocator}
+    if mode == 'realtime':
+        for name, priority in RT_PRIORITIES.items():
+            params[name]['sched_priority'] = priority
     if record:
         params['arc_tvc_recorder'] = {'use_sim_time': mode == 'lockstep', 'mode': mode,
                                       'bag': str(bag),
@@ -173,7 +213,9 @@ class Graph:
         self.out_dir.mkdir(parents=True, exist_ok=True)
         (self.out_dir / 'logs').mkdir(exist_ok=True)
         params_file = self.out_dir / 'params.yaml'
-        params_file.write_text(yaml.safe_dump(self.params, sort_keys=False))
+        # Lists in flow style: a split line has thousands of samples.
+        params_file.write_text(yaml.safe_dump(self.params, sort_keys=False,
+                                              default_flow_style=None))
         for name, module in NODES.items():
             if name not in self.params:
                 continue
@@ -182,7 +224,8 @@ class Graph:
             log = self.out_dir / 'logs' / f'{name}.log'
             proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True, bufsize=1,
-                                    start_new_session=True, env=self.env)
+                                    start_new_session=True, env=self.env,
+                                    preexec_fn=_die_with_parent(os.getpid()))
             child = _Child(name, proc, threading.Event(), log, threading.Event())
             threading.Thread(target=self._pump, args=(child,), daemon=True).start()
             self.children[name] = child

@@ -5,6 +5,7 @@ Used by ``scripts/run_sil`` (graph + bag + report) and ``scripts/report`` (bag o
 
 from __future__ import annotations
 
+import json
 import os
 import statistics
 import tempfile
@@ -19,17 +20,40 @@ from arc_tvc_sim.core.harness import RunResult, reference_path
 from arc_tvc_sim.core.kpis import compute_kpis
 from arc_tvc_sim.core.report import write_json
 from arc_tvc_sim.core.scenario import Scenario, check_config, load_scenario
-from arc_tvc_sim.graph import Graph, GraphError, node_parameters, run_graph
+from arc_tvc_sim.graph import RT_PRIORITIES, Graph, GraphError, node_parameters, run_graph
 
 STATUS_FILE = 'status.json'
 """``run_sil`` marks its run directory: ``{"status": running | completed | failed |
-interrupted, "reason": ...}``; only a completed run is a result."""
+interrupted, "reason": ..., "pid": ...}``; only a completed run is a result. ``pid`` is the
+run_sil process: a run_sil killed by SIGKILL cannot mark its run, whose status stays running
+with no live ``pid`` (:func:`run_state` says killed)."""
 
 
 def mark_run(out_dir: Path, status: str, reason: str = '') -> None:
     """Write the run directory's :data:`STATUS_FILE` (creating the directory)."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(out_dir / STATUS_FILE, {'status': status, 'reason': reason})
+    write_json(out_dir / STATUS_FILE, {'status': status, 'reason': reason, 'pid': os.getpid()})
+
+
+def run_state(out_dir: Path) -> tuple[str, str]:
+    """(status, reason) of a run directory's :data:`STATUS_FILE`, ``('', '')`` without one.
+
+    ``running`` whose process is gone is reported as ``killed``: run_sil died without marking
+    the run (SIGKILL); its nodes were stopped with it (graph.py) and the bag closed.
+    """
+    try:
+        data = json.loads((out_dir / STATUS_FILE).read_text())
+    except (OSError, ValueError):
+        return '', ''
+    status, reason, pid = data.get('status', ''), data.get('reason', ''), data.get('pid')
+    if status == 'running' and pid is not None:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return 'killed', f'run_sil (pid {pid}) killed: the run directory says running'
+        except PermissionError:   # alive, another user's
+            pass
+    return status, reason
 
 
 def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None,
@@ -148,12 +172,6 @@ def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -
             'real_time_factor': sim / wall}
 
 
-RT_PRIORITIES = {'arc_tvc_plant': 80, 'arc_tvc_allocator': 80, 'arc_tvc_mpc': 70}
-"""SCHED_FIFO priorities of a realtime run with ``fifo``: the plant and the allocator, in
-series on the state-to-actuation path, above the MPC (its output is needed a period later);
-the recorder keeps the default scheduler."""
-
-
 def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
                      sample_period: float = 0.5, fifo: bool = False) -> dict:
     """A realtime run of ``duration`` s on a gentle weave at 60 km/h, and its figures.
@@ -167,7 +185,8 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
     lost no time of its own would miss its 20 ms deadline once per such stall. The thread runs
     under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
     host deschedules it), not the load of other processes. With ``fifo`` the nodes run under
-    SCHED_FIFO (:data:`RT_PRIORITIES`).
+    SCHED_FIFO (:data:`~arc_tvc_sim.graph.RT_PRIORITIES`, as :func:`node_parameters` sets
+    them), without it under the default scheduler (priority 0), for comparison.
     """
     import threading
 
@@ -190,8 +209,8 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
         stalls, probe_scheduler = [], ['default']
         stop = threading.Event()
         params = node_parameters(scenario, config, 'realtime', bag)
-        for name, priority in RT_PRIORITIES.items() if fifo else ():
-            params[name]['ros__parameters']['sched_priority'] = priority
+        for name in RT_PRIORITIES if not fifo else ():
+            params[name]['ros__parameters']['sched_priority'] = 0
         with Graph(params, tmp / 'run') as graph:
             graph.wait_ready()
             procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}

@@ -290,7 +290,7 @@ def evaluate(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np
     aux[AUX_MISC, MISC_AY] = ay
 
 
-# Layout of the packed road friction vector read by contact_mu (filled by faults.RoadFriction).
+# Layout of the packed road friction vector read by contact_mu (filled by road.RoadFriction).
 R_MU, R_STEP_X, R_STEP_MU, R_SPLIT_X0, R_SPLIT_X1, R_MU_LEFT, R_MU_RIGHT = range(7)
 N_ROAD = 7
 

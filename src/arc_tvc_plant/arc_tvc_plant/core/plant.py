@@ -49,8 +49,9 @@ from arc_tvc_plant.core.dynamics import (
     evaluate,
     rk4_step,
 )
-from arc_tvc_plant.core.faults import T_TOL, Faults, RoadFriction
+from arc_tvc_plant.core.faults import T_TOL, Faults
 from arc_tvc_plant.core.params import PlantParams, pack_plant
+from arc_tvc_plant.core.road import RoadFriction
 
 
 @dataclass(frozen=True)

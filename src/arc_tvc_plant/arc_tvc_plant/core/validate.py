@@ -1,9 +1,11 @@
 """Validation of the inputs the nodes receive (docs/sil.md, "Bad input"). No rclpy here.
 
-Each ``*_reason`` function returns ``None`` for a valid input, else a one-line rejection reason
-that starts with the field: ``'delta_f: not finite'``, ``'torque[2]: 900 N*m beyond the 650
-N*m motor limit'``. A rejected message is never applied: clamping is not validation (a NaN
-passes every clamp). Values are checked first, then the frame, then the stamp.
+Each ``*_reason`` function returns ``None`` for a valid input, else a :class:`Reason`: a
+one-line rejection text that starts with the field (``'delta_f: not finite'``, ``'torque[2]:
+900 N*m beyond the 650 N*m motor limit'``) and carries the field and the kind of fault
+(:data:`KINDS`), by which the nodes count. A rejected message is never applied: clamping is
+not validation (a NaN passes every clamp). Values are checked first, then the frame, then the
+stamp.
 """
 
 from __future__ import annotations
@@ -47,28 +49,55 @@ MIN_SEGMENT = 1.0e-3
 """Shortest path segment [m]: shorter ones give no heading to project on."""
 
 
+KINDS = ('nonfinite', 'out_of_range', 'wrong_size', 'wrong_frame', 'stamp_future', 'stamp_old',
+         'short_segment', 'turns_back')
+"""Kinds of rejection: NaN or inf; beyond a limit or a plausible range; an array or a path of
+the wrong length; a frame other than the topic's; a stamp ahead of the node's clock or older
+than the last accepted; a path segment too short to give a heading, or turning back."""
+
+
+class Reason(str):
+    """A rejection reason: the text ``'<field>: <detail>'``, with ``field`` and ``kind``.
+
+    A ``str``, so it reads, logs and compares as its text; ``kind`` is one of :data:`KINDS`.
+    """
+
+    field: str
+    kind: str
+
+    def __new__(cls, field: str, kind: str, detail: str) -> Reason:
+        if kind not in KINDS:
+            raise ValueError(f'unknown rejection kind {kind!r}')
+        self = super().__new__(cls, f'{field}: {detail}')
+        self.field = field
+        self.kind = kind
+        return self
+
+
 def _num(value: float) -> str:
     return f'{value:.4g}'
 
 
-def finite_reason(name: str, value: float) -> str | None:
+def finite_reason(name: str, value: float) -> Reason | None:
     """``'<name>: not finite'`` for NaN or inf, else None."""
-    return None if math.isfinite(value) else f'{name}: not finite'
+    return None if math.isfinite(value) else Reason(name, 'nonfinite', 'not finite')
 
 
-def bound_reason(name: str, value: float, bound: float, unit: str, what: str) -> str | None:
+def bound_reason(name: str, value: float, bound: float, unit: str,
+                 what: str) -> Reason | None:
     """Finite and ``|value| <= bound * (1 + LIMIT_TOLERANCE)``, else the reason naming ``what``."""
     reason = finite_reason(name, value)
     if reason is None and abs(value) > bound * (1.0 + LIMIT_TOLERANCE):
-        reason = f'{name}: {_num(value)} {unit} beyond the {_num(bound)} {unit} {what}'
+        reason = Reason(name, 'out_of_range',
+                        f'{_num(value)} {unit} beyond the {_num(bound)} {unit} {what}')
     return reason
 
 
 def array_reason(name: str, values: Sequence[float], size: int, bound: float, unit: str,
-                 what: str) -> str | None:
+                 what: str) -> Reason | None:
     """``values`` has ``size`` entries, each one passes :func:`bound_reason` (``name[i]``)."""
     if len(values) != size:
-        return f'{name}: {len(values)} values, expected {size}'
+        return Reason(name, 'wrong_size', f'{len(values)} values, expected {size}')
     for i, v in enumerate(values):
         reason = bound_reason(f'{name}[{i}]', float(v), bound, unit, what)
         if reason:
@@ -76,24 +105,25 @@ def array_reason(name: str, values: Sequence[float], size: int, bound: float, un
     return None
 
 
-def frame_reason(frame_id: str, expected: str) -> str | None:
+def frame_reason(frame_id: str, expected: str) -> Reason | None:
     """``'header.frame_id: expected base_link, got map'`` when the frame is not ``expected``."""
     if frame_id == expected:
         return None
-    return f'header.frame_id: expected {expected}, got {frame_id or "(empty)"}'
+    return Reason('header.frame_id', 'wrong_frame',
+                  f'expected {expected}, got {frame_id or "(empty)"}')
 
 
-def steering_reason(delta_f: float, vehicle: VehicleParams) -> str | None:
+def steering_reason(delta_f: float, vehicle: VehicleParams) -> Reason | None:
     """SteeringCommand.delta_f [rad] within the steer limit ``vehicle.delta_max``."""
     return bound_reason('delta_f', delta_f, vehicle.delta_max, 'rad', 'actuator limit')
 
 
-def camber_reason(gamma_r: float, vehicle: VehicleParams) -> str | None:
+def camber_reason(gamma_r: float, vehicle: VehicleParams) -> Reason | None:
     """CamberCommand.gamma_r [rad] within the camber limit ``vehicle.gamma_max``."""
     return bound_reason('gamma_r', gamma_r, vehicle.gamma_max, 'rad', 'actuator limit')
 
 
-def torque_reason(torque: Sequence[float], vehicle: VehicleParams) -> str | None:
+def torque_reason(torque: Sequence[float], vehicle: VehicleParams) -> Reason | None:
     """WheelCommand.torque, shape (4,) [N*m]: each within the motor's peak ``vehicle.T_max``.
 
     The bound is the top of the motor envelope; the speed-dependent envelope is the motor
@@ -103,7 +133,7 @@ def torque_reason(torque: Sequence[float], vehicle: VehicleParams) -> str | None
 
 
 def yaw_moment_reason(delta_mz: float, fx_demand: float,
-                      vehicle: VehicleParams) -> str | None:
+                      vehicle: VehicleParams) -> Reason | None:
     """YawMomentDemand within what the four motors can do.
 
     ``delta_mz`` within ``vehicle.mz_max`` [N*m], ``fx_demand`` within ``4 T_max / r_w`` [N].
@@ -114,7 +144,7 @@ def yaw_moment_reason(delta_mz: float, fx_demand: float,
 
 
 def state_reason(fields: Mapping[str, float | Sequence[float]], delta_max: float,
-                 gamma_max: float) -> str | None:
+                 gamma_max: float) -> Reason | None:
     """VehicleState fields the controllers read, as a mapping name -> value.
 
     Required keys: those of :data:`STATE_RANGES` (``wheel_speed`` shape (4,)), ``delta_f`` and
@@ -135,11 +165,12 @@ def state_reason(fields: Mapping[str, float | Sequence[float]], delta_max: float
         return reason
     mu = fields['mu_estimate']
     if not MU_RANGE[0] <= mu <= MU_RANGE[1]:
-        return f'mu_estimate: {_num(mu)} outside [{MU_RANGE[0]:g}, {MU_RANGE[1]:g}]'
+        return Reason('mu_estimate', 'out_of_range',
+                      f'{_num(mu)} outside [{MU_RANGE[0]:g}, {MU_RANGE[1]:g}]')
     return None
 
 
-def path_reason(x: Sequence[float], y: Sequence[float]) -> str | None:
+def path_reason(x: Sequence[float], y: Sequence[float]) -> Reason | None:
     """A reference polyline, shape (n,) each [m], that can be projected on.
 
     At least 2 finite points, every segment at least :data:`MIN_SEGMENT` long, and no segment
@@ -149,18 +180,19 @@ def path_reason(x: Sequence[float], y: Sequence[float]) -> str | None:
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     if x.size < 2:
-        return f'poses: {x.size} points, need at least 2'
+        return Reason('poses', 'wrong_size', f'{x.size} points, need at least 2')
     bad = np.flatnonzero(~(np.isfinite(x) & np.isfinite(y)))
     if bad.size:
-        return f'poses[{bad[0]}].pose.position: not finite'
+        return Reason(f'poses[{bad[0]}].pose.position', 'nonfinite', 'not finite')
     dx, dy = np.diff(x), np.diff(y)
     short = np.flatnonzero(np.hypot(dx, dy) < MIN_SEGMENT)
     if short.size:
-        return (f'poses[{short[0] + 1}].pose.position: within {MIN_SEGMENT:g} m of the '
-                f'point before')
+        return Reason(f'poses[{short[0] + 1}].pose.position', 'short_segment',
+                      f'within {MIN_SEGMENT:g} m of the point before')
     back = np.flatnonzero(dx[1:] * dx[:-1] + dy[1:] * dy[:-1] <= 0.0)
     if back.size:
-        return f'poses[{back[0] + 2}].pose.position: the path turns back (>= 90 deg)'
+        return Reason(f'poses[{back[0] + 2}].pose.position', 'turns_back',
+                      'the path turns back (>= 90 deg)')
     return None
 
 
@@ -176,13 +208,15 @@ class StampGuard:
         self.slack_ns = slack_ns
         self.last_ns: int | None = None
 
-    def reason(self, stamp_ns: int, now_ns: int | None) -> str | None:
+    def reason(self, stamp_ns: int, now_ns: int | None) -> Reason | None:
         if self.last_ns is not None and stamp_ns < self.last_ns:
-            return (f'header.stamp: older than the last accepted ({stamp_ns * 1e-9:.3f} s < '
-                    f'{self.last_ns * 1e-9:.3f} s)')
+            return Reason('header.stamp', 'stamp_old',
+                          f'older than the last accepted ({stamp_ns * 1e-9:.3f} s < '
+                          f'{self.last_ns * 1e-9:.3f} s)')
         if now_ns is not None and stamp_ns > now_ns + self.slack_ns:
-            return (f'header.stamp: in the future ({stamp_ns * 1e-9:.3f} s, node clock '
-                    f'{now_ns * 1e-9:.3f} s)')
+            return Reason('header.stamp', 'stamp_future',
+                          f'in the future ({stamp_ns * 1e-9:.3f} s, node clock '
+                          f'{now_ns * 1e-9:.3f} s)')
         return None
 
     def accept(self, stamp_ns: int) -> None:
@@ -211,19 +245,19 @@ class SimClock:
 
 
 class Rejections:
-    """Rejected messages counted per topic and per field, with the last reason per topic."""
+    """Rejected messages counted per topic and per field and kind, the last reason per topic."""
 
     def __init__(self) -> None:
         self.count: dict[str, int] = {}
-        self.by_field: dict[str, int] = {}
+        self.by_reason: dict[str, int] = {}
+        """``'<topic>/<field>:<kind>'`` -> count."""
         self.last: dict[str, str] = {}
 
-    def add(self, topic: str, reason: str) -> None:
-        field = reason.split(':', 1)[0]
+    def add(self, topic: str, reason: Reason) -> None:
         self.count[topic] = self.count.get(topic, 0) + 1
-        key = f'{topic}/{field}'
-        self.by_field[key] = self.by_field.get(key, 0) + 1
-        self.last[topic] = reason
+        key = f'{topic}/{reason.field}:{reason.kind}'
+        self.by_reason[key] = self.by_reason.get(key, 0) + 1
+        self.last[topic] = str(reason)
 
     @property
     def total(self) -> int:
@@ -232,10 +266,10 @@ class Rejections:
     def values(self) -> list[tuple[str, str]]:
         """Diagnostic key/values.
 
-        ``rejected/<topic>`` and ``rejected/<topic>/<field>`` counts, ``last_rejected/<topic>``
-        reasons.
+        ``rejected/<topic>`` and ``rejected/<topic>/<field>:<kind>`` counts,
+        ``last_rejected/<topic>`` reasons.
         """
         out = [(f'rejected/{k}', f'{v}') for k, v in sorted(self.count.items())]
-        out += [(f'rejected/{k}', f'{v}') for k, v in sorted(self.by_field.items())]
+        out += [(f'rejected/{k}', f'{v}') for k, v in sorted(self.by_reason.items())]
         out += [(f'last_rejected/{k}', v) for k, v in sorted(self.last.items())]
         return out

@@ -30,9 +30,10 @@ from arc_tvc_mpc.core.mpc import LinearMpc, MpcResult, MpcState
 from arc_tvc_mpc.core.params import MpcParams, load_mpc_params
 from arc_tvc_mpc.core.reference import ReferencePath, dlc_path
 from arc_tvc_plant.core.config import ConfigError
-from arc_tvc_plant.core.faults import FaultManager, RoadFriction
+from arc_tvc_plant.core.faults import FaultManager
 from arc_tvc_plant.core.params import PlantParams, load_plant_params
 from arc_tvc_plant.core.plant import Measurement, Plant, Truth
+from arc_tvc_plant.core.road import RoadFriction
 from arc_tvc_sim.core.log import empty_log
 from arc_tvc_sim.core.scenario import Scenario, check_config
 
