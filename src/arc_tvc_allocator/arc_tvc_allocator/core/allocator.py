@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import daqp
@@ -202,9 +203,16 @@ def force_rows(delta: float, positions: np.ndarray) -> tuple[np.ndarray, np.ndar
     positions : ndarray, shape (4, 2)
         Wheel contact points (x, y) relative to the CG [m].
     """
-    c = np.array([math.cos(delta), math.cos(delta), 1.0, 1.0])
-    s = np.array([math.sin(delta), math.sin(delta), 0.0, 0.0])
-    return c, positions[:, 0] * s - positions[:, 1] * c
+    a_fx, a_mz = _force_rows(delta, positions[:, 0].tolist(), positions[:, 1].tolist())
+    return np.array(a_fx), np.array(a_mz)
+
+
+def _force_rows(delta: float, x: list[float], y: list[float]) -> tuple[list[float], list[float]]:
+    """:func:`force_rows` on plain floats (x, y: contact point coordinates per wheel [m])."""
+    c, s = math.cos(delta), math.sin(delta)
+    c4 = (c, c, 1.0, 1.0)
+    s4 = (s, s, 0.0, 0.0)
+    return list(c4), [xi * si - yi * ci for xi, yi, si, ci in zip(x, y, s4, c4)]
 
 
 def equalities_feasible(G_eq: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
@@ -219,27 +227,29 @@ def equalities_feasible(G_eq: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.
 
     Parameters
     ----------
-    G_eq : ndarray, shape (k, 4), k in (1, 2)
+    G_eq : array_like, shape (k, 4), k in (1, 2)
         Equality rows.
-    b : ndarray, shape (k,)
+    b : array_like, shape (k,)
         Right-hand sides.
-    lb, ub : ndarray, shape (4,)
+    lb, ub : array_like, shape (4,)
         Box bounds, lb <= ub.
     tol : float
         Slack allowed on each support inequality, per unit length of the normal.
     """
-    # Plain floats: for a 2 x 4 problem numpy's per-call overhead dominates.
-    half = (0.5 * (ub - lb)).tolist()
-    mid = (0.5 * (ub + lb)).tolist()
-    rows = G_eq.tolist()
-    H = [[g * w for g, w in zip(row, half)] for row in rows]
-    d = [bi - sum(g * c for g, c in zip(row, mid)) for bi, row in zip(b.tolist(), rows)]
-    if len(rows) == 1:
+    # Plain floats (the allocator passes lists): for a 2 x 4 problem numpy's per-call overhead
+    # dominates.
+    half = [0.5 * (u - lo) for lo, u in zip(lb, ub)]
+    mid = [0.5 * (u + lo) for lo, u in zip(lb, ub)]
+    H = [[g * w for g, w in zip(row, half)] for row in G_eq]
+    d = [bi - sum(g * c for g, c in zip(row, mid)) for bi, row in zip(b, G_eq)]
+    if len(H) == 1:
         return abs(d[0]) <= sum(map(abs, H[0])) + tol
-    h0, h1 = H
-    for n0, n1 in [(-y, x) for x, y in zip(h0, h1)] + [(1.0, 0.0), (0.0, 1.0)]:
-        support = sum(abs(n0 * x + n1 * y) for x, y in zip(h0, h1))
-        if abs(n0 * d[0] + n1 * d[1]) > support + tol * math.hypot(n0, n1):
+    (x0, x1, x2, x3), (y0, y1, y2, y3) = H
+    d0, d1 = d
+    for n0, n1 in ((-y0, x0), (-y1, x1), (-y2, x2), (-y3, x3), (1.0, 0.0), (0.0, 1.0)):
+        support = (abs(n0 * x0 + n1 * y0) + abs(n0 * x1 + n1 * y1) + abs(n0 * x2 + n1 * y2)
+                   + abs(n0 * x3 + n1 * y3))
+        if abs(n0 * d0 + n1 * d1) > support + tol * math.hypot(n0, n1):
             return False
     return True
 
@@ -296,33 +306,48 @@ def build_qp(fx_demand: float, mz_demand: float, a_fx: np.ndarray, a_mz: np.ndar
     form : int
         QP form solved (>= mode).
     """
-    f_n = vehicle.m * G / 4.0
-    f_ref = mu * vehicle.m * G
-    m_ref = 0.5 * f_ref * vehicle.track
+    p_diag, g_f, g_m, lb, ub, form = _qp_terms(fx_demand, mz_demand, a_fx, a_mz, fz, mu,
+                                               fx_bound, mode, si, params, vehicle.m,
+                                               vehicle.track)
     A = _A_PATTERN.copy()
-    A[6, :4] = a_fx * (f_n / f_ref)
-    A[7, :4] = a_mz * (f_n / m_ref)
-    g = A[6:, :4]
-    b = np.array([fx_demand / f_ref, mz_demand / m_ref])
-    z_bound = fx_bound / f_n
+    A[6, :4] = g_f
+    A[7, :4] = g_m
+    return np.diag(p_diag), np.zeros(6), A, np.array(lb), np.array(ub), form
+
+
+def _qp_terms(fx_demand: float, mz_demand: float, a_fx: Sequence[float],
+              a_mz: Sequence[float], fz: Sequence[float], mu: float, fx_bound: Sequence[float],
+              mode: int, si: float, params: AllocatorParams, m: float, track: float,
+              ) -> tuple[list[float], list[float], list[float], list[float], list[float], int]:
+    """The numbers of :func:`build_qp` as plain floats (sequences of 4 in, lists out).
+
+    Returns the diagonal of P (6), the rows g_F and g_M (4 each), lb and ub (8) and the form.
+    """
+    f_n = m * G / 4.0
+    f_ref = mu * m * G
+    m_ref = 0.5 * f_ref * track
+    s_f = f_n / f_ref
+    s_m = f_n / m_ref
+    g_f = [a * s_f for a in a_fx]
+    g_m = [a * s_m for a in a_mz]
+    b_f = fx_demand / f_ref
+    b_m = mz_demand / m_ref
+    z_bound = [f / f_n for f in fx_bound]
+    z_low = [-z for z in z_bound]
     form = mode
-    if form == 1 and not equalities_feasible(g, b, -z_bound, z_bound):
+    if form == 1 and not equalities_feasible((g_f, g_m), (b_f, b_m), z_low, z_bound):
         form = 2
-    if form == 2 and not equalities_feasible(g[1:], b[1:], -z_bound, z_bound):
+    if form == 2 and not equalities_feasible((g_m,), (b_m,), z_low, z_bound):
         form = 3
-    d = f_n / (mu * np.maximum(fz, params.fz_min))
-    w_f, w_m = mode_weights(form, si, params)
-    P = np.diag([*(params.w_workload * d * d).tolist(), w_f, w_m])
+    w_w, fz_min = params.w_workload, params.fz_min
+    d = [f_n / (mu * max(f, fz_min)) for f in fz]
+    p_diag = [w_w * di * di for di in d]
+    p_diag.extend(mode_weights(form, si, params))
     # Residual rows free for a soft target; form I fixes both, form II only e_M.
-    lb = np.empty(8)
-    ub = np.empty(8)
-    ub[:4] = z_bound
-    lb[:4] = -z_bound
-    ub[4] = INF if form >= 2 else 0.0
-    ub[5] = INF if form >= 3 else 0.0
-    lb[4:6] = -ub[4:6]
-    lb[6:] = ub[6:] = b
-    return P, np.zeros(6), A, lb, ub, form
+    e_f = INF if form >= 2 else 0.0
+    e_m = INF if form >= 3 else 0.0
+    return (p_diag, g_f, g_m, z_low + [-e_f, -e_m, b_f, b_m], z_bound + [e_f, e_m, b_f, b_m],
+            form)
 
 
 class Allocator:
@@ -347,22 +372,45 @@ class Allocator:
         self.positions = vehicle.wheel_positions()
         self.load_model = WheelLoadModel(vehicle)
         self.tire = TireEstimator(vehicle, params.tire_slope, params.v_min)
-        self._f_n = vehicle.m * G / 4.0
+        # Plain-float copies for the per-tick arithmetic (VehicleParams.m is a property).
+        self._m, self._track, self._r_w = vehicle.m, vehicle.track, vehicle.r_w
+        self._x, self._y = self.positions[:, 0].tolist(), self.positions[:, 1].tolist()
+        self._f_n = self._m * G / 4.0
         self._no_failure = np.zeros(4, dtype=bool)
-        P, q, A, lb, ub, _ = build_qp(0.0, 0.0, *force_rows(0.0, self.positions),
-                                 self.load_model.fz_static, 1.0,
-                                 np.full(4, vehicle.T_max / vehicle.r_w), 1, 0.0, params,
-                                 vehicle)
+        # QP data of every tick, written in place (the solvers' setup arrays).
+        self._A = _A_PATTERN.copy()
+        self._lb = np.zeros(8)
+        self._ub = np.zeros(8)
+        p_diag, _ = self._fill_qp(0.0, 0.0, *_force_rows(0.0, self._x, self._y),
+                                  self.load_model.fz_static.tolist(), 1.0,
+                                  [vehicle.T_max / vehicle.r_w] * 4, 1, 0.0)
         if params.solver == 'daqp':
             # DAQP reads the arrays given to setup again on every update: keep them and
             # update them in place.
-            self._dq = (np.diag(np.maximum(P.diagonal(), _H_FLOOR)), q, A, ub, lb)
+            self._H = np.diag(np.maximum(p_diag, _H_FLOOR))
+            self._H_diag = np.einsum('ii->i', self._H)   # writable view of the diagonal
+            self._q = np.zeros(6)
             self._daqp = daqp.Model()
-            self._daqp.setup(*self._dq, np.zeros(8, dtype=np.int32))
+            self._daqp.setup(self._H, self._q, self._A, self._ub, self._lb,
+                             np.zeros(8, dtype=np.int32))
             self._daqp.settings = {'primal_tol': params.daqp.primal_tol,
                                    'iter_limit': params.daqp.iter_limit}
         else:
-            self._qp = self._new_osqp(P, q, A, lb, ub)
+            self._qp = self._new_osqp(np.diag(p_diag), np.zeros(6), self._A, self._lb,
+                                      self._ub)
+
+    def _fill_qp(self, fx_demand: float, mz_demand: float, a_fx: list[float],
+                 a_mz: list[float], fz: list[float], mu: float, fx_bound: list[float],
+                 mode: int, si: float) -> tuple[list[float], int]:
+        """The QP of :func:`build_qp` written into A, lb, ub; returns (diagonal of P, form)."""
+        p_diag, g_f, g_m, lb, ub, form = _qp_terms(fx_demand, mz_demand, a_fx, a_mz, fz, mu,
+                                                   fx_bound, mode, si, self.params, self._m,
+                                                   self._track)
+        self._A[6, :4] = g_f
+        self._A[7, :4] = g_m
+        self._lb[:] = lb
+        self._ub[:] = ub
+        return p_diag, form
 
     def _new_osqp(self, P: np.ndarray, q: np.ndarray, A: np.ndarray, lb: np.ndarray,
                   ub: np.ndarray):
@@ -382,43 +430,47 @@ class Allocator:
         # direct, docs/allocator.md). osqp is pinned (requirements), so its layout is fixed.
         return solver._solver
 
-    def bounds(self, fz: np.ndarray, fy: np.ndarray, omega: np.ndarray, mu: float,
-               failed: np.ndarray) -> np.ndarray:
-        """Bound of eq. 28 on |F_x| [N], shape (4,); zero where |F_y| >= mu F_z or failed."""
-        v = self.vehicle
-        friction = np.sqrt(np.maximum((mu * fz) ** 2 - fy * fy, 0.0))
-        motor = motor_torque_limit(omega, v.T_max, v.omega_base) / v.r_w
-        return np.where(failed, 0.0, np.minimum(friction, motor))
+    def bounds(self, fz: Sequence[float], fy: Sequence[float], omega: np.ndarray, mu: float,
+               failed: Sequence[bool]) -> np.ndarray:
+        """Bound of eq. 28 on |F_x| [N], shape (4,); zero where |F_y| >= mu F_z or failed.
 
-    def _solve(self, fx_demand: float, mz_demand: float, a_fx: np.ndarray, a_mz: np.ndarray,
-               fz: np.ndarray, mu: float, fx_bound: np.ndarray, mode: int,
+        fz, fy [N] and failed are sequences of 4 (lists or arrays), omega [rad/s] an array.
+        """
+        v = self.vehicle
+        motor = (motor_torque_limit(omega, v.T_max, v.omega_base) / self._r_w).tolist()
+        # Plain floats: four elements, where numpy's per-call overhead dominates.
+        return np.array([0.0 if out else min(math.sqrt(max((mu * f) * (mu * f) - y * y, 0.0)),
+                                              t)
+                         for f, y, t, out in zip(fz, fy, motor, failed)])
+
+    def _solve(self, fx_demand: float, mz_demand: float, a_fx: list[float],
+               a_mz: list[float], fz: list[float], mu: float, fx_bound: list[float], mode: int,
                si: float) -> tuple[np.ndarray | None, int, str, bool, int]:
         """The mode's QP: (normalized forces or None if unusable, form, status, solved, iter)."""
-        P, q, A, lb, ub, form = build_qp(fx_demand, mz_demand, a_fx, a_mz, fz, mu, fx_bound,
-                                         mode, si, self.params, self.vehicle)
-        z = _interior_solution(P, A, lb, ub) if form == 3 else None
+        p_diag, form = self._fill_qp(fx_demand, mz_demand, a_fx, a_mz, fz, mu, fx_bound, mode,
+                                     si)
+        lb, ub = self._lb, self._ub
+        z = _interior_solution(p_diag, self._A, lb, ub) if form == 3 else None
         if z is not None:
             return z, form, 'solved (interior)', True, 0
         if self.params.solver == 'daqp':
-            H, _, A_dq, ub_dq, lb_dq = self._dq
-            np.fill_diagonal(H, np.maximum(P.diagonal(), _H_FLOOR))
-            A_dq[:], ub_dq[:], lb_dq[:] = A, ub, lb
-            self._daqp.update(H=H, A=A_dq, bupper=ub_dq, blower=lb_dq)
+            self._H_diag[:] = [max(p, _H_FLOOR) for p in p_diag]
+            self._daqp.update(H=self._H, A=self._A, bupper=ub, blower=lb)
             x, _, exitflag, info = self._daqp.solve()
             z = np.asarray(x[:4])
-            solved = exitflag in _DAQP_SOLVED and bool(np.all(np.isfinite(z)))
+            solved = exitflag in _DAQP_SOLVED and all(map(math.isfinite, z.tolist()))
             return (z if solved else None, form,
                     'solved' if solved else f'daqp exit flag {exitflag}', solved,
                     info['iterations'])
         qp = self._qp
         # Contiguous arrays only: the extension reads the raw buffer of a strided view.
         qp.update_data_vec(None, lb, ub)
-        qp.update_data_mat(P.diagonal().copy(), None, _a_values(A), None)
+        qp.update_data_mat(np.array(p_diag), None, _a_values(self._A), None)
         qp.solve()
         info = qp.info
         z = qp.solution.x[:4]
         usable = (info.status_val in (_STATUS_SOLVED, _STATUS_INACCURATE)
-                  and bool(np.all(np.isfinite(z))))
+                  and all(map(math.isfinite, z.tolist())))
         return (z if usable else None, form, info.status, info.status_val == _STATUS_SOLVED,
                 info.iter)
 
@@ -448,7 +500,7 @@ class Allocator:
         omega = np.asarray(state.omega, dtype=float)
         scalars = (mz_demand, fx_demand, state.vx, state.vy, state.r, state.ax, state.ay,
                    state.delta, state.mu, state.gamma_r)
-        if not (all(map(math.isfinite, scalars)) and np.all(np.isfinite(omega))):
+        if not (all(map(math.isfinite, scalars)) and all(map(math.isfinite, omega.tolist()))):
             zero = np.zeros(4)
             return AllocationResult(zero, zero, 3, 0.0, 0.0, 0.0, np.zeros(4, dtype=bool),
                                     False, 'invalid input', False, True, 0,
@@ -457,34 +509,41 @@ class Allocator:
         fz = self.load_model.loads(state.ax, state.ay)
         alpha = self.tire.slip_angles(state.vx, state.vy, state.r, state.delta)
         fy = self.tire.lateral_forces(alpha, fz, mu, state.gamma_r)
-        fx_bound = self.bounds(fz, fy, omega, mu, failed)
-        saturated = (np.abs(fy) >= p.saturation_utilization * mu * fz) & ~failed
+        # Per-wheel arithmetic on plain floats, arrays only where numpy does the work.
+        fz_l, fy_l, failed_l = fz.tolist(), fy.tolist(), failed.tolist()
+        fx_bound = self.bounds(fz_l, fy_l, omega, mu, failed_l)
+        level = p.saturation_utilization * mu
+        saturated = [abs(y) >= level * f and not out for f, y, out in zip(fz_l, fy_l, failed_l)]
         si = stability_index(state.vx, state.vy, state.r, mu, p.beta_max_coeff, p.v_min)
-        mode = select_mode(si, bool(saturated.any()), p.si_mode2, p.si_mode3)
-        a_fx, a_mz = force_rows(state.delta, self.positions)
+        mode = select_mode(si, any(saturated), p.si_mode2, p.si_mode3)
+        a_fx_l, a_mz_l = _force_rows(state.delta, self._x, self._y)
 
         if self.torque_vectoring:
-            z, form, status, solved, iterations = self._solve(fx_demand, mz_demand, a_fx, a_mz,
-                                                              fz, mu, fx_bound, mode, si)
+            z, form, status, solved, iterations = self._solve(
+                fx_demand, mz_demand, a_fx_l, a_mz_l, fz_l, mu, fx_bound.tolist(), mode, si)
         else:
             z, form, status, solved, iterations = (None, mode,
                                                    'equal split (no torque vectoring)', True, 0)
+        a_fx, a_mz = np.array(a_fx_l), np.array(a_mz_l)
         usable = z is not None
         if usable:
-            fx = np.clip(z * self._f_n, -fx_bound, fx_bound)
+            # minimum(maximum()) is np.clip without its Python wrapper (2 us of a 4-vector).
+            fx = np.minimum(np.maximum(z * self._f_n, -fx_bound), fx_bound)
         else:
             share = a_fx * ~failed
-            fx = np.clip(np.full(4, fx_demand / max(share.sum(), 1e-9)), -fx_bound, fx_bound)
+            fx = np.minimum(np.maximum(np.full(4, fx_demand / max(share.sum(), 1e-9)),
+                                       -fx_bound), fx_bound)
         return AllocationResult(
-            torque=fx * self.vehicle.r_w, fx=fx, mode=mode, si=si,
-            mz_achieved=float(a_mz @ fx), fx_achieved=float(a_fx @ fx), saturated=saturated,
+            torque=fx * self._r_w, fx=fx, mode=mode, si=si,
+            mz_achieved=float(a_mz @ fx), fx_achieved=float(a_fx @ fx),
+            saturated=np.array(saturated, dtype=bool),
             equality_relaxed=form != mode, status=status, solved=solved,
             fallback=not usable and self.torque_vectoring, iterations=int(iterations),
             solve_time_s=time.perf_counter() - t0,
             fz=fz, fy=fy, fx_bound=fx_bound)
 
 
-def _interior_solution(P: np.ndarray, A: np.ndarray, lb: np.ndarray,
+def _interior_solution(p_diag: list[float], A: np.ndarray, lb: np.ndarray,
                        ub: np.ndarray) -> np.ndarray | None:
     """Unconstrained minimizer z of a QP without equalities if it lies inside the bounds.
 
@@ -492,11 +551,11 @@ def _interior_solution(P: np.ndarray, A: np.ndarray, lb: np.ndarray,
     Solving it here also keeps OSQP's polish from printing 'Polishing not needed' on stdout
     for a QP with no active constraint.
     """
-    p = np.diag(P)
+    p = np.array(p_diag)
     g = A[6:, :4]
     gw = g.T * p[4:]
     z = np.linalg.solve(np.diag(p[:4]) + gw @ g, gw @ lb[6:])
-    return z if bool(np.all(np.abs(z) < ub[:4])) else None
+    return z if all(abs(zi) < u for zi, u in zip(z.tolist(), ub[:4].tolist())) else None
 
 
 def _a_values(A: np.ndarray) -> np.ndarray:
