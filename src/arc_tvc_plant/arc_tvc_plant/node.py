@@ -258,7 +258,7 @@ class PlantNode(Node):
         self.latest[topic] = (stamp, v, rc.wall())
         if topic == rc.WHEEL_COMMAND and stamp in self.sent:
             # State-to-actuation latency: the state's publication to its wheel command's arrival.
-            self.monitor.latencies.append(self.latest[topic][2] - self.sent.pop(stamp))
+            self.monitor.latency.add(self.latest[topic][2] - self.sent.pop(stamp))
         if self.p.mode == 'lockstep' and self.gate.ready:
             self._try_advance()
 

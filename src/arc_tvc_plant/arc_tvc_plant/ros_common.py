@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import dataclasses
 import gc
+import inspect
 import os
 import select
 import sys
 import time
 from collections.abc import Callable
 
-import numpy as np
 import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -31,6 +31,7 @@ from std_msgs.msg import Header
 from arc_tvc_msgs.msg import StepTiming
 from arc_tvc_plant.core.config import ConfigError, from_mapping, require
 from arc_tvc_plant.core.faults import Faults, faults_from_mapping
+from arc_tvc_plant.core.stats import LogHistogram
 from arc_tvc_plant.core.validate import Reason, Rejections, SimClock
 
 # Topic names (relative ones follow the node namespace), docs/interfaces.md.
@@ -258,11 +259,16 @@ class StartGate:
 
 # --- timing and diagnostics -------------------------------------------------------------------
 
+UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
+"""rmw's node name of an endpoint whose participant has not told its node names yet."""
+
+
 class StepMonitor:
     """Compute time per step (StepTiming on ``timing``) and a 1 Hz DiagnosticArray.
 
     Status: ERROR when an input is stale, WARN on any rejected input (:meth:`reject`), deadline
-    miss or compute time over the period, else OK. Statistics cover the whole run so far.
+    miss or compute time over the period, else OK. Statistics cover the whole run so far, in
+    constant memory (:class:`LogHistogram`: percentiles within 1 %, max exact).
     """
 
     def __init__(self, node: Node, period_s: float, stamp: Callable[[], object]) -> None:
@@ -272,7 +278,8 @@ class StepMonitor:
         self._stamp = stamp
         self._pub = node.create_publisher(StepTiming, TIMING, timing_qos())
         self._diag = node.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
-        self._times: list[float] = []
+        self.compute = LogHistogram()
+        """Compute time per step [s]."""
         self.deadline_misses: dict[str, int] = {}
         self.stale: dict[str, bool] = {}
         self.sources: dict[str, str] = {}
@@ -283,8 +290,8 @@ class StepMonitor:
         before each 1 Hz /diagnostics: for the nodes that step on arrival, whose steps stop
         with their input."""
         self.overruns = 0
-        self.latencies: list[float] = []
-        """State-to-actuation latencies [s] (the plant, realtime): reported when any."""
+        self.latency = LogHistogram()
+        """State-to-actuation latency [s] (the plant, realtime): reported when any."""
         self.rejections = Rejections()
         self._step = 0
         self._timer = node.create_timer(1.0, self._periodic, clock=Clock(
@@ -298,7 +305,7 @@ class StepMonitor:
         """Publish the timing record of one step."""
         met = compute_time <= self.period_s
         self.overruns += not met
-        self._times.append(compute_time)
+        self.compute.add(compute_time)
         self._pub.publish(StepTiming(header=self._header(stamp), node=self._name,
                                      step=self._step, compute_time=compute_time,
                                      period=self.period_s, deadline_met=met))
@@ -319,10 +326,14 @@ class StepMonitor:
         still found when its input goes stale; the first freshness of an input records it
         earlier (:meth:`set_stale`).
         """
-        if not self.sources.get(topic):
+        if topic not in self.sources:
             info = self._node.get_publishers_info_by_topic(self._node.resolve_topic_name(topic))
-            self.sources[topic] = ', '.join(sorted({i.node_name for i in info}))
-        return self.sources[topic] or 'no publisher'
+            # A participant's node names arrive after its endpoints: until then, ask again.
+            names = sorted({i.node_name for i in info} - {UNKNOWN_NODE})
+            if not names:
+                return 'an unnamed node' if info else 'no publisher'
+            self.sources[topic] = ', '.join(names)
+        return self.sources[topic]
 
     def set_stale(self, topic: str, stale: bool, age: float | None) -> None:
         """Watchdog state of an input; ``age`` [s] of its last valid message (None: never).
@@ -363,7 +374,7 @@ class StepMonitor:
         self.publish_diagnostics()
 
     def publish_diagnostics(self) -> None:
-        t = np.asarray(self._times) if self._times else np.zeros(1)
+        t = self.compute
         misses = sum(self.deadline_misses.values())
         stale = sorted(k for k, v in self.stale.items() if v)
         if stale:
@@ -378,15 +389,15 @@ class StepMonitor:
         else:
             level, text = DiagnosticStatus.OK, 'ok'
         values = [('steps', f'{self._step}'), ('period_s', f'{self.period_s:.6f}'),
-                  ('compute_p50_s', f'{np.percentile(t, 50):.6f}'),
-                  ('compute_p99_s', f'{np.percentile(t, 99):.6f}'),
-                  ('compute_max_s', f'{t.max():.6f}'), ('overruns', f'{self.overruns}'),
+                  ('compute_p50_s', f'{t.quantile(0.5) if t.count else 0.0:.6f}'),
+                  ('compute_p99_s', f'{t.quantile(0.99) if t.count else 0.0:.6f}'),
+                  ('compute_max_s', f'{t.max if t.count else 0.0:.6f}'),
+                  ('overruns', f'{self.overruns}'),
                   ('deadline_misses', f'{misses}')]
-        if self.latencies:
-            lat = np.asarray(self.latencies)
-            values += [('latency_p50_s', f'{np.percentile(lat, 50):.6f}'),
-                       ('latency_p99_s', f'{np.percentile(lat, 99):.6f}'),
-                       ('latency_max_s', f'{lat.max():.6f}'), ('latency_n', f'{lat.size}')]
+        if (lat := self.latency).count:
+            values += [('latency_p50_s', f'{lat.quantile(0.5):.6f}'),
+                       ('latency_p99_s', f'{lat.quantile(0.99):.6f}'),
+                       ('latency_max_s', f'{lat.max:.6f}'), ('latency_n', f'{lat.count}')]
         values += [(f'deadline_misses/{k}', f'{v}') for k, v in self.deadline_misses.items()]
         values += [(f'stale/{k}', str(v).lower()) for k, v in self.stale.items()]
         values += [(f'source/{k}', v) for k, v in self.sources.items()]
@@ -395,6 +406,17 @@ class StepMonitor:
                                   hardware_id='arc_tvc',
                                   values=[KeyValue(key=k, value=v) for k, v in values])
         self._diag.publish(DiagnosticArray(header=self._header(), status=[status]))
+
+
+def warm_logging() -> None:
+    """Fill the module-by-file cache of ``inspect``, which rclpy's logger consults on each call.
+
+    rclpy identifies every log call's site with ``inspect.getframeinfo``; its first use in a
+    process scans every loaded module (35-55 ms with numba, scipy and the cores loaded). Left
+    to the first log line in a step (the plant's first stale-input error), that held the tick
+    and with it every watchdog downstream (docs/sil.md, "Faults and crashes").
+    """
+    inspect.getframeinfo(inspect.currentframe())
 
 
 def settle_heap() -> None:
@@ -446,6 +468,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     code = 0
     try:
         node = make_node()
+        warm_logging()
         settle_heap()
         if getattr(node.p, 'sched_priority', 0):
             set_sched_priority(node, node.p.sched_priority)

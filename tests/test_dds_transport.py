@@ -1,0 +1,70 @@
+"""The graph's nodes talk over UDP without Fast DDS's shared-memory transport (docs/sil.md)."""
+
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from arc_tvc_sim.graph import DDS_PROFILE, dds_env
+
+pytestmark = pytest.mark.ros
+
+# A node with a publisher and a matched subscription, then the shared-memory segments it maps.
+PROBE = """
+import time
+import rclpy
+from std_msgs.msg import String
+rclpy.init()
+node = rclpy.create_node('arc_tvc_dds_probe')
+pub = node.create_publisher(String, 'arc_tvc_dds_probe', 10)
+sub = node.create_subscription(String, 'arc_tvc_dds_probe', lambda _: None, 10)
+deadline = time.monotonic() + 10.0
+while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
+    rclpy.spin_once(node, timeout_sec=0.1)
+assert pub.get_subscription_count() == 1, 'the probe did not match itself'
+with open('/proc/self/maps') as maps:
+    print(sum('/dev/shm/fastrtps' in line for line in maps))
+node.destroy_node()
+rclpy.shutdown()
+"""
+
+
+def shm_mappings(env: dict[str, str]) -> int:
+    out = subprocess.run([sys.executable, '-c', PROBE], env=env, capture_output=True,
+                         text=True, timeout=60, check=True)
+    return int(out.stdout.split()[-1])
+
+
+def test_nodes_under_the_graph_environment_map_no_shared_memory_segment():
+    base = {k: v for k, v in os.environ.items()
+            if k not in ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_BUILTIN_TRANSPORTS')}
+    localhost = {**base, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'}
+    # The control: rmw_fastrtps uses shared memory under LOCALHOST, even when asked for UDP.
+    assert shm_mappings(localhost) > 0
+    assert shm_mappings({**localhost, 'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}) > 0
+    assert shm_mappings({**localhost, **dds_env(localhost)}) == 0
+    subnet = {**base, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}
+    assert shm_mappings({**subnet, **dds_env(subnet)}) == 0
+
+
+def test_dds_env_keeps_the_users_own_transport_settings():
+    assert dds_env({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'}) == {
+        'FASTRTPS_DEFAULT_PROFILES_FILE': str(DDS_PROFILE),
+        'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SYSTEM_DEFAULT'}
+    assert dds_env({}) == dds_env({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'})
+    assert dds_env({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}) == {
+        'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
+    assert dds_env({'FASTRTPS_DEFAULT_PROFILES_FILE': '/my/profile.xml'}) == {}
+    assert dds_env({'FASTDDS_BUILTIN_TRANSPORTS': 'SHM'}) == {}
+
+
+def test_the_profile_is_udp_on_the_loopback_only():
+    ns = {'f': 'http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles'}
+    root = ET.parse(DDS_PROFILE).getroot()
+    types = [t.text for t in root.iterfind('.//f:transport_descriptor/f:type', ns)]
+    assert types == ['UDPv4']
+    assert root.find('.//f:participant/f:rtps/f:useBuiltinTransports', ns).text == 'false'
+    assert [a.text for a in root.iterfind('.//f:interfaceWhiteList/f:address', ns)] == [
+        '127.0.0.1']
