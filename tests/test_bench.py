@@ -34,6 +34,9 @@ def test_quick_benchmark_produces_every_figure_finite(tmp_path):
     assert set(data['realtime']['cpu_pct']) == {'arc_tvc_plant', 'arc_tvc_mpc',
                                                 'arc_tvc_allocator', 'arc_tvc_recorder'}
     assert data['realtime']['latency_ms']['n'] > 0
+    rt = data['realtime']
+    assert 0.0 < rt['deadline_misses_window_s'] <= rt['duration_s']
+    assert all(rt['deadline_misses_with_stop'][k] >= v for k, v in rt['deadline_misses'].items())
     assert set(data['mpc']) == {f'{c}@{f}x' for c in ('afs', 'afs_ac', 'afs_tvc', 'afs_tvc_ac')
                                 for f in (1, 2)}
     assert {'1', '2', '3', 'all'} <= set(data['allocator']['tuned'])

@@ -177,10 +177,14 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
     """A realtime run of ``duration`` s on a gentle weave at 60 km/h, and its figures.
 
     Returns per node CPU % of one core and peak RSS [MB] (psutil, sampled every
-    ``sample_period`` s); deadline misses per topic (the nodes' last /diagnostics); the
+    ``sample_period`` s); deadline misses per topic during the run (from each node's last
+    /diagnostics published up to the plant's last state: ``deadline_misses_window_s`` from the
+    first state), and with those after it (``deadline_misses_with_stop``: the controllers'
+    inputs and outputs lapse once the plant has finished, until they are stopped); the
     state-to-actuation latency measured by the plant, from the publication of each state to the
     arrival of the wheel command computed from it, p50 / p99 / max [ms] (its last
-    /diagnostics); and the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
+    /diagnostics); and
+    the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
     came more than 10 ms (one state period) late, with the longest [ms]: a 100 Hz publisher that
     lost no time of its own would miss its 20 ms deadline once per such stall. The thread runs
     under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
@@ -253,19 +257,31 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
             for thread in threads:
                 thread.join()
             wall = time.monotonic() - t0
-        misses, latency = {}, {}
-        for _, _, msg in read_messages(bag, ['/diagnostics']):
+        # The plant's last state ends the run: after it the controllers' state inputs and their
+        # outputs lapse until they are stopped, which their deadlines count too.
+        t_end = max(t for _, t, _ in read_messages(bag, ['/vehicle/state']))
+        misses, total, latency, reported = {}, {}, {}, {}
+        for _, t, msg in read_messages(bag, ['/diagnostics']):
             for status in msg.status:
+                if t <= t_end:
+                    reported[status.name] = t
                 for kv in status.values:
                     if kv.key.startswith('deadline_misses/'):
-                        misses[f'{status.name}:{kv.key[16:]}'] = int(kv.value)
+                        key = f'{status.name}:{kv.key[16:]}'
+                        total[key] = int(kv.value)
+                        if t <= t_end:
+                            misses[key] = int(kv.value)
                     elif kv.key.startswith('latency_'):
                         latency[kv.key[8:].removesuffix('_s')] = float(kv.value)
+        t_start = min(t for _, t, _ in read_messages(bag, ['/vehicle/state']))
     return {
         'duration_s': duration, 'wall_s': wall,
         'latency_ms': {'p50': 1e3 * latency['p50'], 'p99': 1e3 * latency['p99'],
                        'max': 1e3 * latency['max'], 'n': int(latency['n'])},
         'deadline_misses': misses,
+        'deadline_misses_window_s': min(reported.values(), default=t_start) * 1e-9
+        - t_start * 1e-9,
+        'deadline_misses_with_stop': total,
         'cpu_pct': {n: 100.0 * (cpu1.get(n, cpu0[n]) - cpu0[n]) / wall for n in cpu0},
         'peak_rss_mb': {n: v / 2 ** 20 for n, v in peak.items()},
         'stalls': {'over_10ms': len(stalls), 'over_20ms': sum(s > 0.02 for s in stalls),
