@@ -14,6 +14,7 @@ with the paper's ``C_gamma`` replaced by the signed ISO gain ``vehicle.camber_fo
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -234,6 +235,22 @@ def prediction_matrices(A_aug: np.ndarray, B_aug: np.ndarray, E_aug: np.ndarray,
     return S_x, S_u, S_d
 
 
+@functools.lru_cache(maxsize=16)
+def _block_columns(Np: int, blocks: tuple[int, ...], k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Flat column indices into the running sums D of every (step, block, channel).
+
+    They depend on the horizon and the blocking only; cached, they spare each
+    re-linearization a fifth of :func:`state_prediction` (read-only arrays).
+    """
+    ends = np.cumsum(blocks)
+    i = np.arange(1, Np + 1)[:, None]
+    ja = (np.maximum(i - (ends - np.asarray(blocks)), 0)[:, :, None] * k + np.arange(k)).ravel()
+    jb = (np.maximum(i - ends, 0)[:, :, None] * k + np.arange(k)).ravel()
+    ja.flags.writeable = False
+    jb.flags.writeable = False
+    return ja, jb
+
+
 def state_prediction(A_d: np.ndarray, B_d: np.ndarray, E_d: np.ndarray, Np: int,
                      blocks: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """State rows of the condensed prediction (eq. 21) from the structure of eqs. 18-20.
@@ -283,11 +300,7 @@ def state_prediction(A_d: np.ndarray, B_d: np.ndarray, E_d: np.ndarray, Np: int,
     D = np.zeros((Np + 1, n, k))
     np.cumsum(CB[1:], axis=0, out=D[1:])
     D = D.transpose(1, 0, 2).reshape(n, (Np + 1) * k)
-    # Flat column indices into D of the two running sums of every (step, block, channel).
-    ends = np.cumsum(blocks)
-    i = np.arange(1, Np + 1)[:, None]
-    ja = (np.maximum(i - (ends - np.asarray(blocks)), 0)[:, :, None] * k + np.arange(k)).ravel()
-    jb = (np.maximum(i - ends, 0)[:, :, None] * k + np.arange(k)).ravel()
+    ja, jb = _block_columns(Np, tuple(blocks), k)
     S_u = (np.take(D, ja, axis=1) - np.take(D, jb, axis=1)).reshape(n, Np, len(blocks) * k)
     S_x = np.concatenate([P[1:], CB[1:]], axis=2).transpose(1, 0, 2)
     return S_x, S_u, (P[:Np] @ E_d).T
