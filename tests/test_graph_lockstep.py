@@ -166,3 +166,24 @@ def test_invalid_parameter_stops_the_node_naming_it():
                            'mu:=7.0'], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert 'mu: must be in [0.05, 1.5]' in proc.stderr
+
+
+def test_the_single_threaded_executor_gives_the_same_results_as_the_default(tmp_path):
+    """The ``executor`` parameter (default ``events``) changes the CPU cost, not the run."""
+    data = yaml.safe_load((scenario_dir() / 'dlc_60_wet.yaml').read_text())
+    data.update(name='short', duration=2.0)
+    path = tmp_path / 'short.yaml'
+    path.write_text(yaml.safe_dump(data))
+    sc = load_scenario(path)
+    params = node_parameters(sc, CONFIG, bag=tmp_path / 'bag')
+    for node in params.values():
+        node['ros__parameters']['executor'] = 'single'
+    run_graph(params, tmp_path)
+    assert_log_equals(bag_to_log(tmp_path / 'bag'), run_closed_loop(sc, CONFIG).log)
+
+
+def test_an_unknown_executor_stops_the_node_naming_the_parameter():
+    proc = subprocess.run([sys.executable, '-m', 'arc_tvc_plant.node', '--ros-args', '-p',
+                           'executor:=multi'], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert 'executor: must be one of events, single' in proc.stderr

@@ -48,11 +48,13 @@ class AllocatorNodeParams:
     stale_periods: float = d('realtime: an input older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    executor: str = d(rc.EXECUTOR_TEXT, 'events')
     faults: str = d(rc.FAULTS_TEXT, '')
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        rc.check_executor(self.executor)
         rc.parse_faults(self.faults)
         for name in ('tick_hz', 'mpc_hz', 'stale_periods', 'deadline_factor'):
             require(getattr(self, name) > 0.0, name, 'must be positive')

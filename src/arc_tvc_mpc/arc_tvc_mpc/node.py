@@ -68,11 +68,13 @@ class MpcNodeParams:
     stale_periods: float = d('realtime: a state older than this many periods is stale', 3.0)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    executor: str = d(rc.EXECUTOR_TEXT, 'events')
     faults: str = d(rc.FAULTS_TEXT, '')
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        rc.check_executor(self.executor)
         rc.parse_faults(self.faults)
         require(self.config in CONFIGS, 'config', f'expected one of {list(CONFIGS)}')
         require(self.speed > 0.0, 'speed', 'must be positive')

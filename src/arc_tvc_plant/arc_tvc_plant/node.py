@@ -67,6 +67,7 @@ class PlantNodeParams:
     fallback_hold: float = d('realtime: stale steer is held this long [s], then zeroed', 0.5)
     deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
     sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
+    executor: str = d(rc.EXECUTOR_TEXT, 'events')
     faults: str = d(rc.FAULTS_TEXT, '')
     split_line_x: tuple[float, ...] = d('split_mu: ground X of the split line, increasing [m]',
                                         ())
@@ -75,6 +76,7 @@ class PlantNodeParams:
     def validate(self) -> None:
         rc.check_mode(self.mode)
         rc.check_sched_priority(self.sched_priority, self.mode)
+        rc.check_executor(self.executor)
         self.road()
         require(self.speed > 0.0, 'speed', 'must be positive')
         require(0.05 <= self.mu <= 1.5, 'mu', 'must be in [0.05, 1.5]')

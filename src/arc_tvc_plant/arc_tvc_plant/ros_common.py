@@ -22,7 +22,8 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
@@ -441,6 +442,22 @@ def check_sched_priority(priority: int, mode: str) -> None:
     require(not priority or mode == 'realtime', 'sched_priority', 'realtime mode only')
 
 
+EXECUTORS = ('events', 'single')
+EXECUTOR_TEXT = ("rclpy executor: 'events' (rclpy.experimental.EventsExecutor: about half the "
+                 "CPU) or 'single' (SingleThreadedExecutor)")
+"""Description of the ``executor`` parameter of the periodic nodes."""
+
+
+def check_executor(kind: str) -> None:
+    """validate() helper: one of :data:`EXECUTORS`."""
+    require(kind in EXECUTORS, 'executor', f'must be one of {", ".join(EXECUTORS)}')
+
+
+def make_executor(kind: str) -> Executor:
+    """The node's executor, by the ``executor`` parameter (docs/sil.md, "Start-up")."""
+    return EventsExecutor() if kind == 'events' else SingleThreadedExecutor()
+
+
 def set_sched_priority(node: Node, priority: int) -> None:
     """Put every thread of the process (the executor's and the DDS ones) under SCHED_FIFO.
 
@@ -472,8 +489,10 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         settle_heap()
         if getattr(node.p, 'sched_priority', 0):
             set_sched_priority(node, node.p.sched_priority)
-        executor = SingleThreadedExecutor()
+        executor = make_executor(getattr(node.p, 'executor', 'events'))
         executor.add_node(node)
+        # spin_once in a loop, not spin(): the EventsExecutor's spin() of rclpy 7.1.6 holds the
+        # GIL and runs no callback (docs/sil.md, "Start-up").
         if hasattr(node, 'done'):
             while rclpy.ok() and not node.done:
                 executor.spin_once(timeout_sec=0.1)
@@ -482,7 +501,8 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
                 code = 1
             print(f'{DONE_LINE} {node.failure}'.rstrip(), flush=True)
         if not getattr(node.p, 'exit_when_done', False):
-            executor.spin()
+            while rclpy.ok():
+                executor.spin_once(timeout_sec=0.1)
     except ConfigError as exc:
         print(f'{name}: invalid parameter: {exc}', file=sys.stderr)
         code = 2

@@ -19,7 +19,7 @@ from pathlib import Path
 import rclpy
 import yaml
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
@@ -55,9 +55,11 @@ class RecorderParams:
     flush_period: float = d('close the open chunk at least this often [s, wall]', 1.0)
     wait_for_graph: bool = d('wait until every topic has the publishers of the full graph', True)
     timing_publishers: int = d('periodic nodes publishing timing and /diagnostics', 3)
+    executor: str = d(rc.EXECUTOR_TEXT, 'events')
 
     def validate(self) -> None:
         rc.check_mode(self.mode)
+        rc.check_executor(self.executor)
         require(bool(self.bag), 'bag', 'an output directory is required')
         require(not Path(self.bag).exists(), 'bag', f'{self.bag} exists already')
         require(self.chunk_size >= 1024, 'chunk_size', 'must be >= 1024 bytes')
@@ -149,7 +151,7 @@ def main(args: list[str] | None = None) -> None:
     try:
         node = RecorderNode()
         rc.settle_heap()
-        executor = SingleThreadedExecutor()
+        executor = rc.make_executor(node.p.executor)
         executor.add_node(node)
         while not stop:
             executor.spin_once(timeout_sec=0.1)
