@@ -1,13 +1,15 @@
 """The graph's nodes talk over UDP without Fast DDS's shared-memory transport (docs/sil.md)."""
 
 import os
+import signal
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 
-from arc_tvc_sim.graph import DDS_PROFILE, dds_env
+from arc_tvc_plant.ros_common import DDS_PROFILE, dds_env
 
 pytestmark = pytest.mark.ros
 
@@ -37,16 +39,42 @@ def shm_mappings(env: dict[str, str]) -> int:
     return int(out.stdout.split()[-1])
 
 
-def test_nodes_under_the_graph_environment_map_no_shared_memory_segment():
-    base = {k: v for k, v in os.environ.items()
-            if k not in ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_BUILTIN_TRANSPORTS')}
-    localhost = {**base, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'}
+def default_env(discovery_range: str) -> dict[str, str]:
+    """Our environment without any DDS transport setting, under ``discovery_range``."""
+    env = {k: v for k, v in os.environ.items()
+           if k not in ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_BUILTIN_TRANSPORTS')}
+    return {**env, 'ROS_AUTOMATIC_DISCOVERY_RANGE': discovery_range}
+
+
+def test_dds_env_leaves_no_shared_memory_segment_where_rmw_would_map_one():
+    localhost = default_env('LOCALHOST')
     # The control: rmw_fastrtps uses shared memory under LOCALHOST, even when asked for UDP.
     assert shm_mappings(localhost) > 0
     assert shm_mappings({**localhost, 'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}) > 0
     assert shm_mappings({**localhost, **dds_env(localhost)}) == 0
-    subnet = {**base, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}
+    subnet = default_env('SUBNET')
     assert shm_mappings({**subnet, **dds_env(subnet)}) == 0
+
+
+def test_a_node_started_without_our_scripts_maps_no_shared_memory_segment():
+    """Each node applies dds_env itself at init, however it is started (here: python -m)."""
+    proc = subprocess.Popen([sys.executable, '-m', 'arc_tvc_allocator.node', '--ros-args',
+                             '-p', 'mode:=realtime'], env=default_env('LOCALHOST'),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        for line in proc.stdout:   # its start-up gate polls DDS: the participant is up
+            if 'waiting for' in line:
+                break
+        maps = Path(f'/proc/{proc.pid}/maps').read_text()
+        assert 'libfastrtps' in maps   # the control: DDS is loaded
+        assert '/dev/shm/fastrtps' not in maps
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
 
 
 def test_dds_env_keeps_the_users_own_transport_settings():

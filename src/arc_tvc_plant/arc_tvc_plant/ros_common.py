@@ -14,7 +14,8 @@ import os
 import select
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from pathlib import Path
 
 import rclpy
 import yaml
@@ -472,6 +473,41 @@ def set_sched_priority(node: Node, priority: int) -> None:
                                'default scheduler')
 
 
+DDS_PROFILE = Path(__file__).resolve().parent / 'data' / 'fastdds.xml'
+"""Fast DDS profile of the nodes under ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``: UDP on the
+loopback only, discovery by unicast to the loopback peers, no shared-memory transport."""
+
+
+def dds_env(environ: Mapping[str, str]) -> dict[str, str]:
+    """The Fast DDS settings of our nodes, on top of ``environ``: no shared-memory transport.
+
+    With it, a plant publishing its state to a killed MPC sometimes stopped for 1 s, most likely
+    on the dead reader's port mutex (docs/sil.md, "Faults and crashes"); a dead UDP peer cannot
+    block its senders. rmw_fastrtps adds the shared-memory transport itself under
+    ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` (our default, whatever
+    ``FASTDDS_BUILTIN_TRANSPORTS`` says), so there the range goes to ``SYSTEM_DEFAULT`` and
+    :data:`DDS_PROFILE` keeps discovery and data on the loopback. Under any other range the
+    built-in transports become UDPv4 only. A user's own ``FASTRTPS_DEFAULT_PROFILES_FILE`` or
+    ``FASTDDS_BUILTIN_TRANSPORTS`` is left as it is.
+    """
+    if 'FASTRTPS_DEFAULT_PROFILES_FILE' in environ or 'FASTDDS_BUILTIN_TRANSPORTS' in environ:
+        return {}
+    if environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST') == 'LOCALHOST':
+        return {'FASTRTPS_DEFAULT_PROFILES_FILE': str(DDS_PROFILE),
+                'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SYSTEM_DEFAULT'}
+    return {'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
+
+
+def init(args: list[str] | None = None, **kwargs) -> None:
+    """``rclpy.init`` of every node process, after applying :func:`dds_env`.
+
+    rcl and Fast DDS read those variables at init, so the nodes talk alike however they are
+    started (the graph, the node scripts, ``python -m``, ``ros2 run``).
+    """
+    os.environ.update(dds_env(os.environ))
+    rclpy.init(args=args, **kwargs)
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None) -> None:
     """The Jazzy ``main()`` of every node: init, build, spin, clean shutdown, exit code.
 
@@ -480,7 +516,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     until then every subscriber can still fetch its last messages (a reliable writer that exits
     takes unacknowledged ones with it). Exit codes: 0 done, 1 failed run, 2 invalid parameter.
     """
-    rclpy.init(args=args)
+    init(args)
     node = None
     code = 0
     try:

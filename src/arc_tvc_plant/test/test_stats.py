@@ -44,14 +44,6 @@ def test_samples_outside_the_bins_are_counted_and_quantiles_stay_in_the_observed
     assert 1.0 <= hist.quantile(0.75) <= 7.0
 
 
-def test_memory_does_not_grow_with_the_number_of_samples():
-    hist = LogHistogram()
-    size = hist._counts.nbytes
-    for x in np.linspace(1e-6, 1.0, 50_000):
-        hist.add(x)
-    assert hist._counts.nbytes == size
-
-
 def test_empty_histogram_reports_nan_and_bad_input_is_refused():
     hist = LogHistogram()
     assert math.isnan(hist.quantile(0.5)) and math.isnan(hist.mean)

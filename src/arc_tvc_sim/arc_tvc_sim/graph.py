@@ -17,7 +17,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,32 +41,6 @@ RT_PRIORITIES = {'arc_tvc_plant': 80, 'arc_tvc_allocator': 80, 'arc_tvc_mpc': 70
 the allocator, in series on the state-to-actuation path, above the MPC (its output is needed a
 period later); the recorder keeps the default scheduler. A node not permitted SCHED_FIFO warns
 and runs with the default scheduler."""
-
-DDS_PROFILE = Path(__file__).resolve().parent / 'data' / 'fastdds.xml'
-"""Fast DDS profile of the nodes under ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``: UDP on the
-loopback only, discovery by unicast to the loopback peers, no shared-memory transport."""
-
-
-def dds_env(environ: Mapping[str, str]) -> dict[str, str]:
-    """The Fast DDS settings of the nodes, on top of ``environ``: no shared-memory transport.
-
-    With it, a plant publishing its state to a killed MPC sometimes stopped for 1 s, most likely
-    on the dead reader's port mutex (docs/sil.md, "Faults and crashes"); a dead UDP peer cannot
-    block its senders.
-    rmw_fastrtps adds the shared-memory transport itself under
-    ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` (our default, whatever
-    ``FASTDDS_BUILTIN_TRANSPORTS`` says), so there the range goes to ``SYSTEM_DEFAULT`` and
-    :data:`DDS_PROFILE` keeps discovery and data on the loopback. Under any other range the
-    built-in transports become UDPv4 only. A user's own ``FASTRTPS_DEFAULT_PROFILES_FILE`` or
-    ``FASTDDS_BUILTIN_TRANSPORTS`` is left as it is.
-    """
-    if 'FASTRTPS_DEFAULT_PROFILES_FILE' in environ or 'FASTDDS_BUILTIN_TRANSPORTS' in environ:
-        return {}
-    if environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST') == 'LOCALHOST':
-        return {'FASTRTPS_DEFAULT_PROFILES_FILE': str(DDS_PROFILE),
-                'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SYSTEM_DEFAULT'}
-    return {'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
-
 
 FAULT_GRACE = 2.0
 """Realtime: after a node died, the others run this long [s, wall] before the run is stopped,
@@ -230,8 +204,7 @@ class Graph:
         self.out_dir = Path(out_dir)
         self.extra_args = extra_args or {}
         self.progress = progress
-        environ = {**os.environ, **(env or {})}
-        self.env = {**environ, **dds_env(environ)}
+        self.env = {**os.environ, **(env or {})}
         self.realtime = any(p['ros__parameters'].get('mode') == 'realtime'
                             for p in params.values())
         self.children: dict[str, _Child] = {}

@@ -142,7 +142,7 @@ class RecorderNode(Node):
 def main(args: list[str] | None = None) -> None:
     # Our own SIGINT/SIGTERM handling: the backlog of messages already received by DDS is
     # written before the bag closes (rclpy's handler would shut the context down at once).
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    rc.init(args, signal_handler_options=SignalHandlerOptions.NO)
     stop = []
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.append(True))

@@ -259,7 +259,8 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
             wall = time.monotonic() - t0
         # The plant's last state ends the run: after it the controllers' state inputs and their
         # outputs lapse until they are stopped, which their deadlines count too.
-        t_end = max(t for _, t, _ in read_messages(bag, ['/vehicle/state']))
+        state_times = [t for _, t, _ in read_messages(bag, ['/vehicle/state'])]
+        t_start, t_end = min(state_times), max(state_times)
         misses, total, latency, reported = {}, {}, {}, {}
         for _, t, msg in read_messages(bag, ['/diagnostics']):
             for status in msg.status:
@@ -273,7 +274,6 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
                             misses[key] = int(kv.value)
                     elif kv.key.startswith('latency_'):
                         latency[kv.key[8:].removesuffix('_s')] = float(kv.value)
-        t_start = min(t for _, t, _ in read_messages(bag, ['/vehicle/state']))
     return {
         'duration_s': duration, 'wall_s': wall,
         'latency_ms': {'p50': 1e3 * latency['p50'], 'p99': 1e3 * latency['p99'],

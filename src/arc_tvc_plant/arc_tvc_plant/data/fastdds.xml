@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Fast DDS profile of the graph's nodes (arc_tvc_sim.graph.DDS_ENV, docs/sil.md "Faults and
-     crashes"): UDP over loopback only, without the shared-memory transport. A node killed while
-     its shared-memory listener held its port's mutex left every publisher to that port blocked
-     for 1 s per sample (Fast DDS's interprocess lock timeout). Discovery stays on the machine as
-     with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: unicast to the loopback peers only. -->
+<!-- Fast DDS profile of our nodes under ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+     (arc_tvc_plant.ros_common.dds_env, docs/sil.md "DDS transport"): UDP over loopback only,
+     without the shared-memory transport, whose port mutex a killed node most likely left held
+     (1 s stalls of its senders). Discovery stays on the machine as under LOCALHOST: unicast to
+     the loopback peers only. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
