@@ -53,8 +53,14 @@ class SilRun:
                                       '--config', CONFIG, '--out', str(out), *args],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         self.lines: list[str] = []
+        self._err: list[str] = []
         self._new = threading.Condition()
-        threading.Thread(target=self._read, daemon=True).start()
+        # Both pipes drained by their own readers (communicate() would race the stdout one).
+        self._readers = [threading.Thread(target=self._read, daemon=True),
+                         threading.Thread(target=lambda: self._err.extend(self.proc.stderr),
+                                          daemon=True)]
+        for reader in self._readers:
+            reader.start()
 
     def _read(self) -> None:
         for line in self.proc.stdout:
@@ -79,8 +85,10 @@ class SilRun:
 
     def finish(self, timeout: float = 60.0) -> tuple[int, str]:
         """Exit code and stderr of run_sil."""
-        _, err = self.proc.communicate(timeout=timeout)
-        return self.proc.returncode, err
+        self.proc.wait(timeout=timeout)
+        for reader in self._readers:
+            reader.join(timeout=10.0)
+        return self.proc.returncode, ''.join(self._err)
 
 
 def run_processes(out: Path) -> list[psutil.Process]:
