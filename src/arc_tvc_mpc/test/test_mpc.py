@@ -309,6 +309,38 @@ def test_speed_change_relinearizes_and_still_tracks(params, vehicle):
     assert res.delta_f < 0.0 and res.fx_demand > 0.0
 
 
+def test_speed_schedule_switches_to_the_nearest_grid_model_equal_to_a_fresh_one(params,
+                                                                                 vehicle):
+    mpc = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(30.0))
+    h = params.relin_speed_tol
+    grid = np.array([lin.u for lin in mpc._schedule.values()])
+    np.testing.assert_allclose(np.diff(grid), h, rtol=1e-12)
+    margin = params.schedule_margin
+    assert grid.min() <= 30.0 - margin and grid.max() >= 30.0 + margin
+    # Within the tolerance the model stays; beyond it, the grid point nearest the speed.
+    for vx, u_lin in ((30.0 - 0.9 * h, 30.0), (30.0 - 1.7 * h, 30.0 - 2 * h),
+                      (30.0 + 3.4 * h, 30.0 + 3 * h)):
+        mpc.step(MpcState(x=0.0, y=0.0, psi=0.0, vx=vx, vy=0.0, r=0.0))
+        assert mpc._u_lin == pytest.approx(u_lin, abs=1e-9)
+    fresh = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(30.0 + 3 * h))
+    np.testing.assert_allclose(mpc._A_dense, fresh._A_dense, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(mpc._G_y, fresh._G_y, rtol=1e-9, atol=1e-12)
+    assert mpc.schedule_misses == 0
+
+
+def test_speed_off_the_precomputed_grid_is_linearized_once_and_kept(params, vehicle):
+    mpc = LinearMpc(params, vehicle, 'afs', straight(30.1))
+    n = len(mpc._schedule)
+    vx = 30.1 + params.schedule_margin + 10.0
+    for k in range(3):
+        mpc.step(MpcState(x=float(k), y=0.0, psi=0.0, vx=vx, vy=0.0, r=0.0))
+    assert mpc.schedule_misses == 1 and len(mpc._schedule) == n + 1
+    assert mpc._u_lin == pytest.approx(vx, abs=params.relin_speed_tol / 2)
+    # Below u_min: the grid point nearest u_min, never a model speed below it.
+    mpc.step(MpcState(x=3.0, y=0.0, psi=0.0, vx=0.5, vy=0.0, r=0.0))
+    assert params.u_min <= mpc._u_lin <= params.u_min + params.relin_speed_tol / 2 + 1e-9
+
+
 def test_predicted_xy_lies_on_the_offset_path(params, vehicle):
     mpc = LinearMpc(params, vehicle, 'afs', straight(20.0))
     res = mpc.step(MpcState(x=5.0, y=0.4, psi=0.0, vx=20.0, vy=0.0, r=0.0))

@@ -26,6 +26,8 @@ def test_unknown_key_names_file_and_key(tmp_path):
                                        ('yaw_rate_margin: -1.0\n', 'yaw_rate_margin'),
                                        ('envelope_stride: 0\n', 'envelope_stride'),
                                        ('envelope_start: 101\n', 'envelope_start'),
+                                       ('relin_speed_tol: 0.0\n', 'relin_speed_tol'),
+                                       ('schedule_margin: -1.0\n', 'schedule_margin'),
                                        ('osqp:\n  adaptive_rho_interval: 0\n',
                                         'osqp.adaptive_rho_interval')])
 def test_out_of_range_values_name_the_key(tmp_path, text, key):

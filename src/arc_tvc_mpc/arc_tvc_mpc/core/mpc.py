@@ -5,14 +5,17 @@ per step) enter whitened, ``z = M w`` with ``2H = L L'`` and ``M = L^-T``, so th
 (DAQP or OSQP, core/qp.py) sees an identity Hessian; ``eps`` are the slacks of the soft envelope
 (front slip, rear slip, yaw rate, sideslip: one each over the horizon, the sideslip slack last).
 The QP is set up once per configuration; each tick updates only its vectors, and the values of A
-when the speed has moved by more than ``relin_speed_tol`` (re-condensed from the structure of the
-augmented model, model.state_prediction). See docs/mpc.md and docs/tuning.md.
+when the speed has moved by more than ``relin_speed_tol`` from the model's: the model then
+switches to the linearization at the nearest point of a speed grid of that spacing, precomputed
+around the reference speeds (condensed from the structure of the augmented model,
+model.state_prediction). See docs/mpc.md and docs/tuning.md.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +45,27 @@ BETA_EQ27_COEF = 0.02    # beta_max = atan(0.02 mu g), the form of eq. 27
 BETA_EQ26_COEF = 0.025   # beta_max = atan(0.025 mu g / vx^2), eq. 26 as printed
 
 _INF = 1e30
+
+SCHEDULE_MAX = 256
+"""Most linearizations an MPC keeps (about 0.2 MB each at the default horizon)."""
+
+
+@dataclass(frozen=True)
+class _Linearization:
+    """Model and condensed-QP data at one speed ``u`` [m/s] (LinearMpc._linearize)."""
+
+    u: float
+    A_d: np.ndarray
+    B_d: np.ndarray
+    E_d: np.ndarray
+    S_x: np.ndarray
+    S_u: np.ndarray
+    h: np.ndarray
+    M: np.ndarray
+    G_y: np.ndarray
+    G_u: np.ndarray
+    c_x: np.ndarray
+    A_z: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -254,21 +278,69 @@ class LinearMpc:
         # Held (stuck) channels: index in the decision vector -> value (freeze_channel).
         self._frozen: dict[int, float] = {}
         self._frozen_z = np.zeros(nz, dtype=bool)
-        self._linearize(max(p.u_min, path.preview(0.0).speed.item()
-                            if path.has_speed else v_ref))
+        self._build_schedule()
         self.reset()
 
     # -- model and QP matrices -------------------------------------------------------------
 
-    def _linearize(self, u: float) -> None:
-        """Discretize, condense and whiten at speed ``u``; refresh the values of A."""
+    def _build_schedule(self) -> None:
+        """Linearizations on the speed grid ``u0 + k relin_speed_tol`` around the reference.
+
+        ``u0`` is the reference speed at the start of the path; the grid covers the path's
+        reference speeds widened by ``schedule_margin`` (at most :data:`SCHEDULE_MAX` points,
+        those nearest ``u0`` first). A speed off the precomputed grid is linearized when first
+        met and kept (least recently used evicted beyond :data:`SCHEDULE_MAX`).
+        """
+        p = self.params
+        path = self.path
+        u0 = path.preview(0.0).speed.item() if path.has_speed else float(self._v_ref)
+        self._u0 = u0 = max(p.u_min, u0)
+        ref = path.preview(path.s).speed if path.has_speed else np.array([u0])
+        h = p.relin_speed_tol
+        k_lo = math.floor((max(float(ref.min()) - p.schedule_margin, p.u_min) - u0) / h)
+        k_hi = math.ceil((float(ref.max()) + p.schedule_margin - u0) / h)
+        ks = sorted(range(k_lo, k_hi + 1), key=abs)[:SCHEDULE_MAX]
+        self._schedule: OrderedDict[int, _Linearization] = OrderedDict(
+            (k, self._linearize(self._grid_speed(k))) for k in sorted(ks))
+        self.schedule_misses = 0
+        """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
+        self._use(self._schedule[0])
+
+    def _grid_speed(self, k: int) -> float:
+        return max(self._u0 + k * self.params.relin_speed_tol, self.params.u_min)
+
+    def _scheduled(self, u: float) -> _Linearization:
+        """The linearization at the grid speed nearest ``u``."""
+        k = round((u - self._u0) / self.params.relin_speed_tol)
+        lin = self._schedule.get(k)
+        if lin is None:
+            lin = self._schedule[k] = self._linearize(self._grid_speed(k))
+            self.schedule_misses += 1
+            if len(self._schedule) > SCHEDULE_MAX:
+                self._schedule.popitem(last=False)
+        else:
+            self._schedule.move_to_end(k)
+        return lin
+
+    def _use(self, lin: _Linearization) -> None:
+        """Make ``lin`` the model of the prediction and its values the QP's A (not pushed)."""
+        self._lin = lin
+        self._A_d, self._B_d, self._E_d = lin.A_d, lin.B_d, lin.E_d
+        self._S_x, self._S_u, self._h = lin.S_x, lin.S_u, lin.h
+        self._M, self._G_y, self._G_u, self._c_x = lin.M, lin.G_y, lin.G_u, lin.c_x
+        self._A_dense[:, :self._nz] = lin.A_z
+        self._u_lin = lin.u
+        self._ds = lin.u * self.params.Ts
+
+    def _linearize(self, u: float) -> _Linearization:
+        """Discretize, condense and whiten at speed ``u``."""
         p = self.params
         ch = list(self.channels)
         nz, Np = self._nz, p.Np
         A, B, E = continuous_model(self.vehicle, u)
         A_d, BE_d = discretize(A, np.column_stack([B[:, ch], E]), p.Ts)
-        self._A_d, self._B_d, self._E_d = A_d, BE_d[:, :-1], BE_d[:, -1]
-        S_x, S_u, h = state_prediction(A_d, self._B_d, self._E_d, Np, p.blocks)
+        B_d, E_d = BE_d[:, :-1], BE_d[:, -1]
+        S_x, S_u, h = state_prediction(A_d, B_d, E_d, Np, p.blocks)
         S_u *= np.tile(self._du_max, len(p.blocks))          # columns in normalized moves z
         # Weighted e_y, e_psi rows (2 Np, nz): H = W'W + H_in.
         W = S_u[:2].reshape(2 * Np, nz) * self._sqrt_q[:, None]
@@ -276,14 +348,11 @@ class LinearMpc:
         # Whitening z = M w with 2H = L L', M = L^-T: the QP Hessian in w is the identity.
         L = np.linalg.cholesky(2.0 * H)
         M = np.linalg.inv(L).T          # numpy, not scipy's LAPACK: see model.expm
-        self._M = M
-        # q = 2 M' (S_u' Q (free response)): of the free e_y, e_psi and of u_prev.
-        self._G_y = 2.0 * M.T @ (W.T * self._sqrt_q)
-        self._G_u = 2.0 * M.T @ self._UQ_sum
-        self._S_x = S_x.reshape(NX * Np, self._na)
-        self._S_u, self._h = S_u, h
-        self._A_dense[:nz, :nz] = M
-        self._A_dense[nz:2 * nz, :nz] = self._G_amp @ M
+        # Columns of A on w (the slack columns are constant): rate rows M, amplitude rows,
+        # then each envelope's upper and lower rows.
+        A_z = np.zeros((self._m, nz))
+        A_z[:nz] = M
+        A_z[nz:2 * nz] = self._G_amp @ M
         # Envelope outputs y = c' xi (eqs. 7-8 for the slip angles, with the steer of the
         # step held in xi): c_x on the states, c_u (delta_f, channel 0) on the inputs.
         c_x = np.zeros((self._ns, NX))
@@ -291,15 +360,17 @@ class LinearMpc:
         c_x[1, [2, 3]] = 1.0, -self.vehicle.b / u             # alpha_r = beta - b r/u
         c_x[2, 3] = 1.0                                       # r
         c_x[3, 2] = 1.0                                       # beta
-        self._c_x = c_x
         for j, steps in enumerate(self._env_steps):
             Se_u = ((c_x[j] @ S_u[:, steps].reshape(NX, -1)).reshape(steps.size, nz)
                     + self._Se_in[j])
             row, n = self._env_rows[j]
-            self._A_dense[row:row + n, :nz] = Se_u @ M
-            self._A_dense[row + n:row + 2 * n, :nz] = self._A_dense[row:row + n, :nz]
-        self._u_lin = u
-        self._ds = u * p.Ts
+            A_z[row:row + n] = Se_u @ M
+            A_z[row + n:row + 2 * n] = A_z[row:row + n]
+        # q = 2 M' (S_u' Q (free response)): of the free e_y, e_psi and of u_prev.
+        return _Linearization(u=u, A_d=A_d, B_d=B_d, E_d=E_d,
+                              S_x=S_x.reshape(NX * Np, self._na), S_u=S_u, h=h, M=M,
+                              G_y=2.0 * M.T @ (W.T * self._sqrt_q),
+                              G_u=2.0 * M.T @ self._UQ_sum, c_x=c_x, A_z=A_z)
 
     def _csc(self, data: np.ndarray, idx: tuple[np.ndarray, np.ndarray],
              shape: tuple[int, int]) -> sp.csc_matrix:
@@ -428,7 +499,7 @@ class LinearMpc:
             self._mu = float(mu)
         u = max(state.vx, p.u_min)
         if self._relinearize_needed(u):
-            self._linearize(u)
+            self._use(self._scheduled(u))
             self._push_matrices()
 
         proj = self.path.project(state.x, state.y, state.psi, self._hint, p.project_window)

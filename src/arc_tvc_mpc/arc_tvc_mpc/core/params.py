@@ -103,6 +103,7 @@ class MpcParams:
     mz_limit: Literal['envelope', 'constant'] = 'envelope'
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
+    schedule_margin: float = 5.0
     project_window: float = 30.0
     solver: Literal['osqp', 'daqp'] = 'daqp'
     osqp: OsqpParams = field(default_factory=OsqpParams)
@@ -134,7 +135,9 @@ class MpcParams:
         require(1 <= self.envelope_start <= self.Np, 'envelope_start', 'must be in [1, Np]')
         require(self.mz_rate_max > 0.0, 'mz_rate_max', 'must be positive')
         require(self.u_min > 0.0, 'u_min', 'must be positive')
-        require(self.relin_speed_tol >= 0.0, 'relin_speed_tol', 'must not be negative')
+        require(self.relin_speed_tol > 0.0, 'relin_speed_tol',
+                'must be positive (the spacing of the speed schedule)')
+        require(self.schedule_margin >= 0.0, 'schedule_margin', 'must not be negative')
         require(self.project_window > 0.0, 'project_window', 'must be positive')
 
 

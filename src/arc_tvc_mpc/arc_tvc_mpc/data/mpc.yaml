@@ -18,7 +18,8 @@ envelope_start: 12      # first step of the slip and yaw-rate rows (k+12, k+20, 
 mz_rate_max: 40000.0    # N*m/s, corrective yaw moment rate
 mz_limit: envelope      # |delta_mz| <= motors at this speed, tire friction left (constant: mz_max)
 u_min: 2.0              # m/s, floor of the model speed (A has 1/u)
-relin_speed_tol: 0.2    # m/s, re-linearize when the speed moved more than this
+relin_speed_tol: 0.2    # m/s, switch models when the speed moved more than this; grid spacing
+schedule_margin: 5.0    # m/s, models precomputed for the reference speeds +- this (docs/mpc.md)
 project_window: 30.0    # m, local search half-width of the path projection
 solver: daqp            # QP backend: daqp | osqp (docs/mpc.md: measured comparison)
 osqp:

@@ -45,10 +45,13 @@ def stats_ms(seconds: np.ndarray | list[float]) -> dict[str, float]:
 # -- upper level -----------------------------------------------------------------------------
 
 class RelinMpc(LinearMpc):
-    """Re-linearizes at every step (matrix values pushed to OSQP, one KKT refactorization)."""
+    """Re-linearizes at the measured speed at every step (no schedule; values of A pushed)."""
 
     def _relinearize_needed(self, u: float) -> bool:
         return True
+
+    def _scheduled(self, u: float):
+        return self._linearize(u)
 
 
 class NaiveMpc(RelinMpc):
@@ -135,8 +138,9 @@ def closed_loop_step_times(config: str = 'afs_tvc_ac', scenario: str = 'dlc_140_
     -------
     dict
         ``mpc`` and ``allocator``: :func:`stats_ms` of the wall time (``mpc`` with
-        ``fallbacks``); ``mpc_cpu``, ``allocator_cpu``: of the CPU time; ``loop``: wall time
-        [s] and real-time factor of the run.
+        ``fallbacks`` and ``schedule_misses``, the models linearized during the run);
+        ``mpc_cpu``, ``allocator_cpu``: of the CPU time; ``loop``: wall time [s] and
+        real-time factor of the run.
     """
     sc = load_scenario(scenario)
     stack = build_stack(sc, config, mpc_params=_mpc_params(solver=solver))
@@ -148,6 +152,7 @@ def closed_loop_step_times(config: str = 'afs_tvc_ac', scenario: str = 'dlc_140_
     ran = np.flatnonzero(np.isfinite(log['mpc_time']))
     mpc = stats_ms(log['mpc_time'][ran[skip:]])
     mpc['fallbacks'] = int(np.sum(log['mpc_fallback'][ran]))
+    mpc['schedule_misses'] = stack.mpc.schedule_misses
     mpc['period_ms'] = stack.mpc.params.Ts * 1e3
     mpc['max_pct_of_period'] = mpc['max_ms'] / mpc['period_ms'] * 100.0
     return {'mpc': mpc, 'allocator': stats_ms(log['alloc_time'][ran[skip]:]),
