@@ -275,6 +275,20 @@ class LinearMpc:
         self._qp_vectors0 = (self._q.copy(), self._l.copy(), self._u.copy())
 
         self._step_s = np.arange(p.Np)
+        # Toeplitz matrix of the previewed curvature as a gather: [m, n] -> kappa[n - m], or
+        # the zero at index Np above the diagonal.
+        m_idx, n_idx = np.indices((p.Np, p.Np))
+        self._toeplitz = np.where(n_idx >= m_idx, n_idx - m_idx, p.Np)
+        self._kappa_pad = np.zeros(p.Np + 1)
+        self._per_block = np.tile(np.arange(nu), nb)     # channel of each entry of z
+        # Every envelope row at once: its envelope, predicted step, and the rows of its upper
+        # (y <= bound + eps) and lower (y >= -bound - eps) bounds.
+        self._env_of = np.concatenate([np.full(st.size, j)
+                                       for j, st in enumerate(self._env_steps)])
+        self._env_step = np.concatenate(self._env_steps)
+        self._env_up = np.concatenate([np.arange(row, row + n) for row, n in self._env_rows])
+        self._env_lo = self._env_up + np.repeat([n for _, n in self._env_rows],
+                                                [n for _, n in self._env_rows])
         # Held (stuck) channels: index in the decision vector -> value (freeze_channel).
         self._frozen: dict[int, float] = {}
         self._frozen_z = np.zeros(nz, dtype=bool)
@@ -515,24 +529,28 @@ class LinearMpc:
         nz = self._nz
         # Free response (no moves) of the states: initial state plus the previewed curvature.
         free = (self._S_x @ xi).reshape(NX, Np)
-        for i in range(NX):
-            free[i] += np.convolve(self._h[i], kappa)[:Np]
+        # Curvature response sum_{m<=n} h[:, m] kappa[n-m]: one product with the Toeplitz
+        # matrix of kappa.
+        self._kappa_pad[:Np] = kappa
+        free += self._h @ self._kappa_pad[self._toeplitz]
         self._q[:nz] = self._G_y @ free[:2].ravel() + self._G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, self._mu, u)
         alpha_max = p.slip_max_per_mu * self._mu
         bounds = (alpha_max, alpha_max, p.yaw_rate_margin * self._mu * G / u, bmax)
-        for j, ((row, n), bound) in enumerate(zip(self._env_rows, bounds)):
-            c0 = self._c_x[j] @ free[:, self._env_steps[j]] + self._c_u[j] @ self._u_prev
-            self._u[row:row + n] = bound - c0
-            self._l[row + n:row + 2 * n] = -bound - c0
-        amp = np.tile(self._u_prev / self._u_max, len(p.blocks))
+        # Free envelope outputs c_x' x + c_u' u_prev at their steps.
+        c0 = (np.einsum('ks,sk->k', self._c_x[self._env_of], free[:, self._env_step])
+              + (self._c_u @ self._u_prev)[self._env_of])
+        bound = np.array(bounds)[self._env_of]
+        self._u[self._env_up] = bound - c0
+        self._l[self._env_lo] = -bound - c0
+        amp = (self._u_prev / self._u_max)[self._per_block]
         lim = np.ones(self.nu)              # amplitude bounds now, normalized by u_max
         if self._mz_k is not None:
             lim[self._mz_k] = (mz_bound(self.vehicle, u, self._mu, state.r)
                                / self._u_max[self._mz_k])
         # A bound that falls faster than the rate limit can follow is met as fast as the rate
         # allows (the hard rows stay feasible).
-        lim_rows = np.maximum(np.tile(lim, len(p.blocks)), np.abs(amp) - self._reach)
+        lim_rows = np.maximum(lim[self._per_block], np.abs(amp) - self._reach)
         self._l[nz:2 * nz] = -lim_rows - amp
         self._u[nz:2 * nz] = lim_rows - amp
         # A held channel does not move, so its amplitude rows are void (it may sit anywhere).
@@ -544,7 +562,7 @@ class LinearMpc:
         self._cold = False
         status, ok = res.status, res.ok
         v = res.x
-        if ok and not np.all(np.isfinite(v)):
+        if ok and not np.isfinite(v).all():
             status, ok = 'nonfinite_fallback', False
         if ok:
             z = self._M @ v[:nz]
