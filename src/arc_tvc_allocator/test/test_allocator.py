@@ -13,6 +13,7 @@ from arc_tvc_allocator.core.allocator import (
     INF,
     Allocator,
     AllocatorState,
+    _interior_solution,
     build_qp,
     equalities_feasible,
     force_rows,
@@ -160,6 +161,26 @@ def test_an_independent_solver_agrees_in_each_mode(allocator, si, mz, fx, relaxe
     assert (form != res.mode) == relaxed
     z = solve_independently(P, q, A, lb, ub)[:4]
     np.testing.assert_allclose(res.fx, z * F_N, atol=0.05)
+
+
+def test_interior_solution_solves_the_normal_equations_or_reports_a_bound_hit():
+    rng = np.random.default_rng(3)
+    for k in range(200):
+        p = np.concatenate([rng.uniform(1e-4, 2.0, 4), rng.uniform(0.0, 100.0, 2)])
+        if k % 10 == 0:
+            p[5] = 0.0                      # no yaw-moment weight at SI = 0 in mode I weights
+        A = np.zeros((8, 6))
+        A[6:, :4] = rng.uniform(-1.5, 1.5, (2, 4))
+        lb = np.zeros(8)
+        lb[6:] = rng.uniform(-1.0, 1.0, 2)
+        ub = np.full(8, INF)
+        G_w = A[6:, :4].T * p[4:]
+        expected = np.linalg.solve(np.diag(p[:4]) + G_w @ A[6:, :4], G_w @ lb[6:])
+        ub[:4] = np.abs(expected) + 1e-3
+        np.testing.assert_allclose(_interior_solution(p.tolist(), A, lb, ub), expected,
+                                   rtol=1e-9, atol=1e-12)
+        ub[int(np.argmax(np.abs(expected)))] = 0.999 * np.abs(expected).max()
+        assert _interior_solution(p.tolist(), A, lb, ub) is None
 
 
 def test_infeasible_force_equality_keeps_the_yaw_moment(allocator):

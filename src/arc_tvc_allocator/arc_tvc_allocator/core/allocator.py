@@ -547,15 +547,27 @@ def _interior_solution(p_diag: list[float], A: np.ndarray, lb: np.ndarray,
                        ub: np.ndarray) -> np.ndarray | None:
     """Unconstrained minimizer z of a QP without equalities if it lies inside the bounds.
 
-    With both residuals free it is the optimum (normal equations of the condensed 4x4 form).
-    Solving it here also keeps OSQP's polish from printing 'Polishing not needed' on stdout
-    for a QP with no active constraint.
+    With both residuals free it is the optimum: ``(D + G' W G) z = G' W b`` with D the
+    diagonal workload weights, G the two rows of g_f, g_m, W their weights and b the demands.
+    By the push-through identity ``z = D^-1 G' (I + W G D^-1 G')^-1 W b``: a 2 x 2 solve in
+    plain floats (np.linalg.solve of the 4 x 4 form cost a fifth of a mode III step). Solving
+    it here also keeps OSQP's polish from printing 'Polishing not needed' on stdout for a QP
+    with no active constraint.
     """
-    p = np.array(p_diag)
-    g = A[6:, :4]
-    gw = g.T * p[4:]
-    z = np.linalg.solve(np.diag(p[:4]) + gw @ g, gw @ lb[6:])
-    return z if all(abs(zi) < u for zi, u in zip(z.tolist(), ub[:4].tolist())) else None
+    inv_d = [1.0 / p for p in p_diag[:4]]
+    w_f, w_m = p_diag[4], p_diag[5]
+    g_f, g_m = A[6, :4].tolist(), A[7, :4].tolist()
+    b_f, b_m = lb[6], lb[7]
+    k_ff = sum(a * a * d for a, d in zip(g_f, inv_d))
+    k_fm = sum(a * c * d for a, c, d in zip(g_f, g_m, inv_d))
+    k_mm = sum(c * c * d for c, d in zip(g_m, inv_d))
+    s_ff, s_fm, s_mf, s_mm = 1.0 + w_f * k_ff, w_f * k_fm, w_m * k_fm, 1.0 + w_m * k_mm
+    det = s_ff * s_mm - s_fm * s_mf          # > 0: I + W K with W, K positive semidefinite
+    r_f, r_m = w_f * b_f, w_m * b_m
+    y_f = (s_mm * r_f - s_fm * r_m) / det
+    y_m = (s_ff * r_m - s_mf * r_f) / det
+    z = [(a * y_f + c * y_m) * d for a, c, d in zip(g_f, g_m, inv_d)]
+    return (np.array(z) if all(abs(zi) < u for zi, u in zip(z, ub[:4].tolist())) else None)
 
 
 def _a_values(A: np.ndarray) -> np.ndarray:
