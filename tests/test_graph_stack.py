@@ -142,6 +142,8 @@ def test_realtime_run_reports_compute_time_and_deadlines_in_diagnostics_and_bag(
         assert float(values['compute_p50_s']) > 0.0
     assert any(key.startswith(f'deadline_misses/{rc.STATE}') for key in
                diagnostics['arc_tvc_mpc'])
+    # The weave at 60 km/h stays inside the MPC's precomputed speed schedule.
+    assert diagnostics['arc_tvc_mpc']['schedule_misses'] == '0'
     # The plant makes its 1000 ticks; the controllers' 100 / 50 Hz wall timers step while the
     # state is fresh: within 20 % of their rates over the run's wall time.
     assert steps['arc_tvc_plant'] == 1000

@@ -136,6 +136,9 @@ class MpcNode(Node):
         self.lockstep = p.mode == 'lockstep'
         period = 1.0 / p.mpc_hz
         self.monitor = rc.StepMonitor(self, period, self._stamp)
+        # Models linearized in a step (speeds off the precomputed schedule): each costs ~0.5 ms.
+        self.monitor.extra = lambda: ([] if self.mpc is None else
+                                      [('schedule_misses', f'{self.mpc.schedule_misses}')])
         misses = self.monitor.count_deadline
         dl = 0.0 if self.lockstep else p.deadline_factor * period
 

@@ -295,6 +295,8 @@ class StepMonitor:
         self.latency = LogHistogram()
         """State-to-actuation latency [s] (the plant, realtime): reported when any."""
         self.rejections = Rejections()
+        self.extra: Callable[[], list[tuple[str, str]]] | None = None
+        """The node's own (key, value) pairs, appended to each /diagnostics."""
         self._step = 0
         self._timer = node.create_timer(1.0, self._periodic, clock=Clock(
             clock_type=ClockType.STEADY_TIME))
@@ -404,6 +406,8 @@ class StepMonitor:
         values += [(f'stale/{k}', str(v).lower()) for k, v in self.stale.items()]
         values += [(f'source/{k}', v) for k, v in self.sources.items()]
         values += self.rejections.values()
+        if self.extra is not None:
+            values += self.extra()
         status = DiagnosticStatus(level=level, name=self._name, message=text,
                                   hardware_id='arc_tvc',
                                   values=[KeyValue(key=k, value=v) for k, v in values])

@@ -150,6 +150,7 @@ def main(args: list[str] | None = None) -> None:
     code = 0
     try:
         node = RecorderNode()
+        rc.warm_logging()      # its first log call would scan every module (run_node does too)
         rc.settle_heap()
         executor = rc.make_executor(node.p.executor)
         executor.add_node(node)
