@@ -132,7 +132,6 @@ class MpcNode(Node):
         self.mpc: LinearMpc | None = None
         # What the car's fault manager tells the MPC: the stuck camber angle, once.
         self.fault_manager = FaultManager(rc.parse_faults(p.faults))
-        self.camber_held: float | None = None
         self.lockstep = p.mode == 'lockstep'
         period = 1.0 / p.mpc_hz
         self.monitor = rc.StepMonitor(self, period, self._stamp)
@@ -182,9 +181,11 @@ class MpcNode(Node):
         return self.step_header.stamp
 
     def _set_path(self, path: ReferencePath) -> None:
+        # A new path keeps the MPC's inputs, warm start and models (a replanner sends many).
+        if self.mpc is not None:
+            self.mpc.set_path(path)
+            return
         self.mpc = LinearMpc(self.params, self.vehicle, self.p.config, path)
-        if self.camber_held is not None:   # the actuator is still stuck on the new path
-            self.mpc.freeze_channel(CAMBER, self.camber_held)
 
     def _on_path(self, msg: Path) -> None:
         # A rejected path leaves the one followed so far (or none: no step before a valid one).
@@ -237,8 +238,7 @@ class MpcNode(Node):
         start = rc.wall()
         hold = self.fault_manager.camber_hold(rc.stamp_ns(msg.header) * 1e-9, msg.gamma_r)
         if hold is not None and CAMBER in self.mpc.channels:
-            self.camber_held = hold
-            self.mpc.freeze_channel(CAMBER, hold)
+            self.mpc.freeze_channel(CAMBER, hold)      # the hold survives later paths
         state = MpcState(x=msg.x, y=msg.y, psi=msg.yaw, vx=msg.vx, vy=msg.vy, r=msg.yaw_rate)
         result = self.mpc.step(state, mu=msg.mu_estimate)
         header = Header(stamp=msg.header.stamp, frame_id='base_link')

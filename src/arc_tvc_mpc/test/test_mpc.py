@@ -341,6 +341,48 @@ def test_speed_off_the_precomputed_grid_is_linearized_once_and_kept(params, vehi
     assert params.u_min <= mpc._u_lin <= params.u_min + params.relin_speed_tol / 2 + 1e-9
 
 
+def test_new_path_keeps_inputs_warm_start_and_models(params, vehicle):
+    path = dlc_path(speed=30.0)
+
+    def run(mpc, steps, swap_at=None):
+        sim = LinearBicycle(vehicle, 30.0, x=-10.0)
+        out = []
+        for k in range(steps):
+            if k == swap_at:
+                models = dict(mpc._schedule)
+                mpc.set_path(dlc_path(speed=30.0))          # a replanner's identical path
+                assert all(mpc._schedule[k] is lin for k, lin in models.items())
+                assert len(mpc._schedule) == len(models)
+            res = mpc.step(sim.state())
+            out.append([res.delta_f, res.gamma_r, res.delta_mz, res.fx_demand])
+            sim.advance(np.array(out[-1][:3]), params.Ts)
+        return np.array(out)
+
+    steps = 150                                            # into the first lane change
+    np.testing.assert_array_equal(run(LinearMpc(params, vehicle, 'afs_tvc_ac', path), steps,
+                                      swap_at=100),
+                                  run(LinearMpc(params, vehicle, 'afs_tvc_ac', path), steps))
+
+
+def test_new_path_at_another_speed_builds_its_models_on_the_same_grid(params, vehicle):
+    mpc = LinearMpc(params, vehicle, 'afs', straight(30.1))
+    grid0 = {k: lin.u for k, lin in mpc._schedule.items()}
+    mpc.set_path(straight(20.0))
+    assert mpc.schedule_misses == 0
+    for k, u in grid0.items():
+        assert mpc._schedule[k].u == u
+    speeds = np.array([lin.u for lin in mpc._schedule.values()])
+    assert speeds.min() <= 20.0 - params.schedule_margin
+    np.testing.assert_allclose((speeds - 30.1) / params.relin_speed_tol,
+                               np.round((speeds - 30.1) / params.relin_speed_tol), atol=1e-9)
+    res = mpc.step(MpcState(x=0.0, y=0.2, psi=0.0, vx=20.0, vy=0.0, r=0.0))
+    assert res.solved and mpc.schedule_misses == 0
+    assert abs(mpc._u_lin - 20.0) <= params.relin_speed_tol / 2 + 1e-9
+    x = np.linspace(0.0, 100.0, 101)
+    with pytest.raises(ValueError, match='v_ref'):
+        mpc.set_path(ReferencePath(x, np.zeros_like(x)))
+
+
 def test_predicted_xy_lies_on_the_offset_path(params, vehicle):
     mpc = LinearMpc(params, vehicle, 'afs', straight(20.0))
     res = mpc.step(MpcState(x=5.0, y=0.4, psi=0.0, vx=20.0, vy=0.0, r=0.0))

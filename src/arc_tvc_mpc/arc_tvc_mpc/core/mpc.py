@@ -300,25 +300,41 @@ class LinearMpc:
     def _build_schedule(self) -> None:
         """Linearizations on the speed grid ``u0 + k relin_speed_tol`` around the reference.
 
-        ``u0`` is the reference speed at the start of the path; the grid covers the path's
-        reference speeds widened by ``schedule_margin`` (at most :data:`SCHEDULE_MAX` points,
-        those nearest ``u0`` first). A speed off the precomputed grid is linearized when first
-        met and kept (least recently used evicted beyond :data:`SCHEDULE_MAX`).
+        ``u0`` is the reference speed at the start of the first path (the grid keeps it for
+        later paths, so a speed always maps to the same model). A speed off the precomputed
+        grid is linearized when first met and kept (least recently used evicted beyond
+        :data:`SCHEDULE_MAX`).
+        """
+        self._u0 = max(self.params.u_min, self._start_speed())
+        self._schedule: OrderedDict[int, _Linearization] = OrderedDict()
+        self.schedule_misses = 0
+        """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
+        self._fill_schedule()
+        self._use(self._schedule[0])
+
+    def _start_speed(self) -> float:
+        path = self.path
+        return path.preview(0.0).speed.item() if path.has_speed else float(self._v_ref)
+
+    def _fill_schedule(self) -> None:
+        """Build the grid models the path's reference speeds +- ``schedule_margin`` lack.
+
+        At most :data:`SCHEDULE_MAX` points, those nearest the path's starting speed first.
         """
         p = self.params
         path = self.path
-        u0 = path.preview(0.0).speed.item() if path.has_speed else float(self._v_ref)
-        self._u0 = u0 = max(p.u_min, u0)
-        ref = path.preview(path.s).speed if path.has_speed else np.array([u0])
-        h = p.relin_speed_tol
+        ref = (path.preview(path.s).speed if path.has_speed
+               else np.array([float(self._v_ref)]))
+        h, u0 = p.relin_speed_tol, self._u0
         k_lo = math.floor((max(float(ref.min()) - p.schedule_margin, p.u_min) - u0) / h)
         k_hi = math.ceil((float(ref.max()) + p.schedule_margin - u0) / h)
-        ks = sorted(range(k_lo, k_hi + 1), key=abs)[:SCHEDULE_MAX]
-        self._schedule: OrderedDict[int, _Linearization] = OrderedDict(
-            (k, self._linearize(self._grid_speed(k))) for k in sorted(ks))
-        self.schedule_misses = 0
-        """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
-        self._use(self._schedule[0])
+        k_start = round((max(self._start_speed(), p.u_min) - u0) / h)
+        ks = sorted(range(k_lo, k_hi + 1), key=lambda k: abs(k - k_start))[:SCHEDULE_MAX]
+        for k in sorted(ks):
+            if k not in self._schedule:
+                self._schedule[k] = self._linearize(self._grid_speed(k))
+        while len(self._schedule) > SCHEDULE_MAX:
+            self._schedule.popitem(last=False)
 
     def _grid_speed(self, k: int) -> float:
         return max(self._u0 + k * self.params.relin_speed_tol, self.params.u_min)
@@ -425,6 +441,36 @@ class LinearMpc:
         return self._M
 
     # -- run time --------------------------------------------------------------------------
+
+    def set_path(self, path: ReferencePath, v_ref: float | None = None) -> None:
+        """Follow a new reference path, keeping the controller's memory.
+
+        The previous inputs and plan, the solver's warm start, the speed controller's integral
+        and the held channels carry over: a planner that republishes its path every few hundred
+        ms must not restart the steer from zero each time. The projection restarts (a search of
+        the whole new path), and the speed models the new path's reference speeds need are
+        built now, not in a step (none when its speeds are those of the last path).
+
+        Parameters
+        ----------
+        path : ReferencePath
+            The path to follow from the next step on.
+        v_ref : float, optional
+            New constant speed reference [m/s] for a path without a speed profile (default:
+            the one given before).
+
+        Raises
+        ------
+        ValueError
+            If the path has no speed profile and no ``v_ref`` was ever given.
+        """
+        if not path.has_speed and v_ref is None and self._v_ref is None:
+            raise ValueError('v_ref: required when the path carries no speed profile')
+        self.path = path
+        if v_ref is not None:
+            self._v_ref = v_ref
+        self._hint = None
+        self._fill_schedule()
 
     def freeze_channel(self, channel: int, value: float | None) -> None:
         """Hold an input channel at a value (a stuck actuator), or release it.
