@@ -1,6 +1,7 @@
 """Nodes of a larger AV stack, standing in for it in the graph tests (run as processes).
 
-python external_nodes.py path Y          publish a straight nav_msgs/Path at y = Y
+python external_nodes.py path Y [T]      publish a straight nav_msgs/Path at y = Y (again every
+T s, as a replanning stack does)
 python external_nodes.py steer DELTA [N]  replace the MPC: steer DELTA, no camber, no yaw
 moment, on every MPC tick (silent after N ticks)
 python external_nodes.py bad_steer N [S]  beside the MPC: one bad steering command on each of
@@ -30,7 +31,7 @@ each: delta_f NaN, delta_f 0.9 rad (limit 0.524), frame map, stamp t + 1 s, stam
 
 
 class PathPlanner(Node):
-    def __init__(self, y: float) -> None:
+    def __init__(self, y: float, period: float = 0.0) -> None:
         super().__init__('external_planner')
         pub = self.create_publisher(Path, rc.PATH, rc.path_qos())
         header = Header(frame_id='map')
@@ -42,6 +43,8 @@ class PathPlanner(Node):
             pose.pose.orientation.w = 1.0
             msg.poses.append(pose)
         pub.publish(msg)
+        if period > 0.0:
+            self.create_timer(period, lambda: pub.publish(msg))
 
 
 class SteeringStack(Node):
@@ -102,7 +105,7 @@ def main() -> None:
     rclpy.init()
     kind, value = sys.argv[1], float(sys.argv[2])
     if kind == 'path':
-        node = PathPlanner(value)
+        node = PathPlanner(value, float(sys.argv[3]) if len(sys.argv) > 3 else 0.0)
     elif kind == 'bad_steer':
         node = BadSteering(int(value), int(sys.argv[3]) if len(sys.argv) > 3 else 2)
     else:

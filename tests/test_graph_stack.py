@@ -100,6 +100,26 @@ def test_mpc_follows_a_path_published_by_an_external_planner(tmp_path):
     assert abs(y[-1] - 1.5) < 0.1   # the DLC reference is still at y = 0 there (x ~ 67 m)
 
 
+def test_a_path_republished_by_a_replanner_changes_nothing(tmp_path):
+    """The same path sent again every 50 ms: the MPC keeps its inputs and models (set_path).
+
+    The planner never goes quiet, so the recorder's drain must end on its own (DRAIN_MAX):
+    otherwise the graph kills it and the bag has no summary to read.
+    """
+    scenario = load_scenario(short_scenario(tmp_path, 3.0))
+    bags = {}
+    for name, args in (('once', ()), ('republished', ('0.05',))):
+        params = node_parameters(scenario, CONFIG, bag=tmp_path / name / 'bag')
+        params['arc_tvc_mpc']['ros__parameters']['path'] = 'topic'
+        with external('path', '1.5', *args):
+            run_graph(params, tmp_path / name)
+        bags[name] = payloads(tmp_path / name / 'bag')
+    assert len(bags['republished'][rc.PATH]) > 10 * len(bags['once'][rc.PATH])
+    control = [rc.STATE, rc.STEERING, rc.CAMBER, rc.YAW_MOMENT, rc.WHEEL_COMMAND]
+    assert compare_payloads(bags['once'], bags['republished'], control) == {
+        t: 'identical' for t in control}
+
+
 def test_plant_obeys_an_external_node_that_replaces_the_mpc(tmp_path):
     scenario = load_scenario(short_scenario(tmp_path, 2.0))
     params = node_parameters(scenario, CONFIG, bag=tmp_path / 'bag')

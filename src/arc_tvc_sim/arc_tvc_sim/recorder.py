@@ -40,7 +40,11 @@ READER_DEPTH = 10000
 writer at once, whatever the executor's backlog, so none is lost while the recorder catches up
 with a lockstep run that outpaces it."""
 DRAIN_IDLE = 0.3
-"""On SIGINT/SIGTERM the recorder keeps taking messages until none came for this long [s]."""
+"""On SIGINT/SIGTERM the recorder keeps taking messages until none came for this long [s]..."""
+DRAIN_MAX = 3.0
+"""... or for this long at most [s]: a node outside the graph (a planner republishing its path)
+never goes quiet, and the graph SIGKILLs a recorder still running after 10 s (a bag without
+its summary)."""
 
 
 @dataclass(frozen=True)
@@ -156,8 +160,9 @@ def main(args: list[str] | None = None) -> None:
         executor.add_node(node)
         while not stop:
             executor.spin_once(timeout_sec=0.1)
-        idle_since = time.monotonic()
-        while time.monotonic() - idle_since < DRAIN_IDLE:
+        idle_since = drain_start = time.monotonic()
+        while (time.monotonic() - idle_since < DRAIN_IDLE
+               and time.monotonic() - drain_start < DRAIN_MAX):
             before = node.received
             executor.spin_once(timeout_sec=0.05)
             if node.received != before:
