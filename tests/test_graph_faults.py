@@ -30,7 +30,7 @@ from arc_tvc_sim.bag import (
     read_metadata,
 )
 from arc_tvc_sim.core.scenario import load_scenario
-from arc_tvc_sim.graph import node_parameters, run_graph
+from arc_tvc_sim.graph import Graph, node_parameters, run_graph
 from arc_tvc_sim.sil import run_state
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -359,6 +359,34 @@ def test_two_runs_on_different_domains_at_once_equal_a_run_alone(tmp_path):
         together = payloads(tmp_path / f'parallel{i}' / 'bag')
         assert compare_payloads(alone, together, DETERMINISTIC) == {
             t: 'identical' for t in DETERMINISTIC}
+
+
+def test_a_recorder_that_lags_at_the_end_still_gets_every_message(tmp_path):
+    """The recorder stopped over the last 20 % of a lockstep run and the graph's drain.
+
+    Its writers hold the samples it has not acknowledged (40 states, within their depth of
+    100); destroyed at the stop, they would take them along (the tail of the 100 Hz topics was
+    lost so on a loaded machine). Every node waits for the acknowledgments first.
+    """
+    scenario = load_scenario(short_scenario(tmp_path, 2.0))
+    paused = threading.Event()
+
+    def progress(fraction: float) -> None:
+        if fraction >= 0.8 and not paused.is_set():
+            os.kill(graph.children['arc_tvc_recorder'].proc.pid, signal.SIGSTOP)
+            paused.set()
+
+    with Graph(node_parameters(scenario, CONFIG, bag=tmp_path / 'bag'), tmp_path,
+               progress=progress) as graph:
+        graph.wait_ready()
+        graph.run()
+        assert paused.is_set()
+        # Resumed 0.5 s into the stop: after the graph's 0.3 s drain has SIGINTed the writers.
+        threading.Timer(0.5, os.kill, (graph.children['arc_tvc_recorder'].proc.pid,
+                                       signal.SIGCONT)).start()
+    counts = {t: len(v) for t, v in payloads(tmp_path / 'bag').items()}
+    assert counts[rc.STATE] == 200 and counts[rc.WHEEL_COMMAND] == 200
+    assert counts[rc.STEERING] == 100 and counts[rc.MPC_STATUS] == 100
 
 
 def test_bag_faults_count_rejections_per_field_and_kind_and_watchdog_episodes(

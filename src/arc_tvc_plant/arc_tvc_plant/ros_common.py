@@ -12,6 +12,7 @@ import gc
 import inspect
 import os
 import select
+import signal
 import sys
 import time
 from collections.abc import Callable, Mapping
@@ -27,6 +28,7 @@ from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedE
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from rclpy.time import Time
 from std_msgs.msg import Header
 
@@ -512,15 +514,48 @@ def init(args: list[str] | None = None, **kwargs) -> None:
     rclpy.init(args=args, **kwargs)
 
 
+FLUSH_TIMEOUT = 1.0
+"""At a stop, how long a node waits at most for its readers to acknowledge what it published
+[s] (all its publishers together)."""
+
+
+def flush_publishers(node: Node, timeout: float = FLUSH_TIMEOUT) -> bool:
+    """Wait until every reliable reader has acknowledged the node's messages, or ``timeout``.
+
+    A reliable writer that is destroyed takes its unacknowledged samples with it: a recorder
+    that lags (a loaded machine) lost the last 0.9 s of the 100 Hz topics of a lockstep run
+    that way. Returns whether everything was acknowledged in time.
+    """
+    deadline = time.monotonic() + timeout
+    for pub in list(node.publishers):
+        left = deadline - time.monotonic()
+        if left <= 0.0 or not pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))):
+            return False
+    return True
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None) -> None:
     """The Jazzy ``main()`` of every node: init, build, spin, clean shutdown, exit code.
 
     A node with a ``done`` flag (plant, replay) spins until it is done, prints ``DONE_LINE``
     with its failure, and unless ``p.exit_when_done`` goes on serving until it is stopped:
     until then every subscriber can still fetch its last messages (a reliable writer that exits
-    takes unacknowledged ones with it). Exit codes: 0 done, 1 failed run, 2 invalid parameter.
+    takes unacknowledged ones with it). SIGINT and SIGTERM stop the spin without shutting the
+    context down (rclpy's own handlers would), so that the node can first wait for its readers'
+    acknowledgments (:func:`flush_publishers`); before the spin they interrupt at once. Exit
+    codes: 0 done or stopped, 1 failed run, 2 invalid parameter.
     """
-    init(args)
+    init(args, signal_handler_options=SignalHandlerOptions.NO)
+    stop: list[bool] = []
+    spinning = [False]
+
+    def on_signal(*_) -> None:
+        stop.append(True)
+        if not spinning[0]:
+            raise KeyboardInterrupt
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, on_signal)
     node = None
     code = 0
     try:
@@ -531,17 +566,19 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
             set_sched_priority(node, node.p.sched_priority)
         executor = make_executor(getattr(node.p, 'executor', 'events'))
         executor.add_node(node)
+        spinning[0] = True
         # spin_once in a loop, not spin(): the EventsExecutor's spin() of rclpy 7.1.6 holds the
         # GIL and runs no callback (docs/sil.md, "Start-up").
         if hasattr(node, 'done'):
-            while rclpy.ok() and not node.done:
+            while rclpy.ok() and not stop and not node.done:
                 executor.spin_once(timeout_sec=0.1)
-            if node.failure:
-                node.get_logger().error(node.failure)
-                code = 1
-            print(f'{DONE_LINE} {node.failure}'.rstrip(), flush=True)
+            if node.done:
+                if node.failure:
+                    node.get_logger().error(node.failure)
+                    code = 1
+                print(f'{DONE_LINE} {node.failure}'.rstrip(), flush=True)
         if not getattr(node.p, 'exit_when_done', False):
-            while rclpy.ok():
+            while rclpy.ok() and not stop:
                 executor.spin_once(timeout_sec=0.1)
     except ConfigError as exc:
         print(f'{name}: invalid parameter: {exc}', file=sys.stderr)
@@ -550,6 +587,8 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         pass
     finally:
         if node is not None:
+            if rclpy.ok():
+                flush_publishers(node)
             node.destroy_node()
         rclpy.try_shutdown()
     sys.exit(code)

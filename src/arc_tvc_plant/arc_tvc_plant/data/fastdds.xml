@@ -34,5 +34,17 @@
         </builtin>
       </rtps>
     </participant>
+    <!-- Reliable writers announce unacknowledged samples every 100 ms, not every 3 s (Fast DDS's
+         default): a reader that missed samples (a recorder stalled on a loaded machine) asks
+         for them again within 0.1 s, before its writer's node, waiting at most 1 s for the
+         acknowledgments at a stop (ros_common.flush_publishers), gives up. -->
+    <data_writer profile_name="arc_tvc_writer" is_default_profile="true">
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+    </data_writer>
   </profiles>
 </dds>
