@@ -305,7 +305,7 @@ def test_speed_change_relinearizes_and_still_tracks(params, vehicle):
     for k, vx in enumerate(np.linspace(20.0, 30.0, 40)):
         res = mpc.step(MpcState(x=float(k), y=0.3, psi=0.0, vx=float(vx), vy=0.0, r=0.0))
         assert res.solved
-    assert mpc._u_lin == pytest.approx(30.0, abs=params.relin_speed_tol)
+    assert mpc._lin.u == pytest.approx(30.0, abs=params.relin_speed_tol)
     assert res.delta_f < 0.0 and res.fx_demand > 0.0
 
 
@@ -321,10 +321,10 @@ def test_speed_schedule_switches_to_the_nearest_grid_model_equal_to_a_fresh_one(
     for vx, u_lin in ((30.0 - 0.9 * h, 30.0), (30.0 - 1.7 * h, 30.0 - 2 * h),
                       (30.0 + 3.4 * h, 30.0 + 3 * h)):
         mpc.step(MpcState(x=0.0, y=0.0, psi=0.0, vx=vx, vy=0.0, r=0.0))
-        assert mpc._u_lin == pytest.approx(u_lin, abs=1e-9)
+        assert mpc._lin.u == pytest.approx(u_lin, abs=1e-9)
     fresh = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(30.0 + 3 * h))
     np.testing.assert_allclose(mpc._A_dense, fresh._A_dense, rtol=1e-9, atol=1e-12)
-    np.testing.assert_allclose(mpc._G_y, fresh._G_y, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(mpc._lin.G_y, fresh._lin.G_y, rtol=1e-9, atol=1e-12)
     assert mpc.schedule_misses == 0
 
 
@@ -335,10 +335,10 @@ def test_speed_off_the_precomputed_grid_is_linearized_once_and_kept(params, vehi
     for k in range(3):
         mpc.step(MpcState(x=float(k), y=0.0, psi=0.0, vx=vx, vy=0.0, r=0.0))
     assert mpc.schedule_misses == 1 and len(mpc._schedule) == n + 1
-    assert mpc._u_lin == pytest.approx(vx, abs=params.relin_speed_tol / 2)
+    assert mpc._lin.u == pytest.approx(vx, abs=params.relin_speed_tol / 2)
     # Below u_min: the grid point nearest u_min, never a model speed below it.
     mpc.step(MpcState(x=3.0, y=0.0, psi=0.0, vx=0.5, vy=0.0, r=0.0))
-    assert params.u_min <= mpc._u_lin <= params.u_min + params.relin_speed_tol / 2 + 1e-9
+    assert params.u_min <= mpc._lin.u <= params.u_min + params.relin_speed_tol / 2 + 1e-9
 
 
 def test_new_path_keeps_inputs_warm_start_and_models(params, vehicle):
@@ -377,7 +377,7 @@ def test_new_path_at_another_speed_builds_its_models_on_the_same_grid(params, ve
                                np.round((speeds - 30.1) / params.relin_speed_tol), atol=1e-9)
     res = mpc.step(MpcState(x=0.0, y=0.2, psi=0.0, vx=20.0, vy=0.0, r=0.0))
     assert res.solved and mpc.schedule_misses == 0
-    assert abs(mpc._u_lin - 20.0) <= params.relin_speed_tol / 2 + 1e-9
+    assert abs(mpc._lin.u - 20.0) <= params.relin_speed_tol / 2 + 1e-9
     x = np.linspace(0.0, 100.0, 101)
     with pytest.raises(ValueError, match='v_ref'):
         mpc.set_path(ReferencePath(x, np.zeros_like(x)))

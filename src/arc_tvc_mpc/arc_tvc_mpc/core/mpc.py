@@ -355,11 +355,7 @@ class LinearMpc:
     def _use(self, lin: _Linearization) -> None:
         """Make ``lin`` the model of the prediction and its values the QP's A (not pushed)."""
         self._lin = lin
-        self._A_d, self._B_d, self._E_d = lin.A_d, lin.B_d, lin.E_d
-        self._S_x, self._S_u, self._h = lin.S_x, lin.S_u, lin.h
-        self._M, self._G_y, self._G_u, self._c_x = lin.M, lin.G_y, lin.G_u, lin.c_x
         self._A_dense[:, :self._nz] = lin.A_z
-        self._u_lin = lin.u
         self._ds = lin.u * self.params.Ts
 
     def _linearize(self, u: float) -> _Linearization:
@@ -419,7 +415,7 @@ class LinearMpc:
                       self.params.osqp, y0)
 
     def _relinearize_needed(self, u: float) -> bool:
-        return abs(u - self._u_lin) > self.params.relin_speed_tol
+        return abs(u - self._lin.u) > self.params.relin_speed_tol
 
     def _push_matrices(self) -> None:
         self._solver.update_matrix(self._A_dense)
@@ -438,7 +434,7 @@ class LinearMpc:
     @property
     def whitening(self) -> np.ndarray:
         """M, shape (nz, nz): normalized blocked moves z = M w of the QP variables w."""
-        return self._M
+        return self._lin.M
 
     # -- run time --------------------------------------------------------------------------
 
@@ -561,6 +557,7 @@ class LinearMpc:
         if self._relinearize_needed(u):
             self._use(self._scheduled(u))
             self._push_matrices()
+        lin = self._lin
 
         proj = self.path.project(state.x, state.y, state.psi, self._hint, p.project_window)
         self._hint = proj.index
@@ -574,17 +571,17 @@ class LinearMpc:
 
         nz = self._nz
         # Free response (no moves) of the states: initial state plus the previewed curvature.
-        free = (self._S_x @ xi).reshape(NX, Np)
+        free = (lin.S_x @ xi).reshape(NX, Np)
         # Curvature response sum_{m<=n} h[:, m] kappa[n-m]: one product with the Toeplitz
         # matrix of kappa.
         self._kappa_pad[:Np] = kappa
-        free += self._h @ self._kappa_pad[self._toeplitz]
-        self._q[:nz] = self._G_y @ free[:2].ravel() + self._G_u @ self._u_prev
+        free += lin.h @ self._kappa_pad[self._toeplitz]
+        self._q[:nz] = lin.G_y @ free[:2].ravel() + lin.G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, self._mu, u)
         alpha_max = p.slip_max_per_mu * self._mu
         bounds = (alpha_max, alpha_max, p.yaw_rate_margin * self._mu * G / u, bmax)
         # Free envelope outputs c_x' x + c_u' u_prev at their steps.
-        c0 = (np.einsum('ks,sk->k', self._c_x[self._env_of], free[:, self._env_step])
+        c0 = (np.einsum('ks,sk->k', lin.c_x[self._env_of], free[:, self._env_step])
               + (self._c_u @ self._u_prev)[self._env_of])
         bound = np.array(bounds)[self._env_of]
         self._u[self._env_up] = bound - c0
@@ -611,14 +608,14 @@ class LinearMpc:
         if ok and not np.isfinite(v).all():
             status, ok = 'nonfinite_fallback', False
         if ok:
-            z = self._M @ v[:nz]
+            z = lin.M @ v[:nz]
             z[self._frozen_z] = 0.0        # exactly: the solvers meet z = 0 to their tolerance
             slack = max(float(v[-1]), 0.0)
             du = (self._T @ z).reshape(Np, self.nu) * self._du_max
             plan = self._u_prev + np.cumsum(du, axis=0)
             # einsum, not matmul: a (400, 27) BLAS gemv is above OpenBLAS's threading threshold,
             # and waking its threads costs milliseconds on a loaded machine (docs/mpc.md).
-            predicted = (free + np.einsum('skz,z->sk', self._S_u, z)).T
+            predicted = (free + np.einsum('skz,z->sk', lin.S_u, z)).T
         else:
             plan = self._shifted_plan()
             self._hold_frozen(plan)
@@ -657,9 +654,10 @@ class LinearMpc:
 
     def _roll(self, xi: np.ndarray, plan: np.ndarray, kappa: np.ndarray) -> np.ndarray:
         """Predicted states (Np, 4) of the model for an input plan (Np, nu)."""
+        lin = self._lin
         x = xi[:NX].copy()
         out = np.empty((self.params.Np, NX))
         for i in range(self.params.Np):
-            x = self._A_d @ x + self._B_d @ plan[i] + self._E_d * kappa[i]
+            x = lin.A_d @ x + lin.B_d @ plan[i] + lin.E_d * kappa[i]
             out[i] = x
         return out
