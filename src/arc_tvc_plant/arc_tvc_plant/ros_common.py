@@ -514,6 +514,32 @@ def init(args: list[str] | None = None, **kwargs) -> None:
     rclpy.init(args=args, **kwargs)
 
 
+class StopSignals:
+    """SIGINT and SIGTERM as a flag, with the rclpy context left up.
+
+    rclpy's own handlers shut the context down at once, before a node can finish what a stop
+    needs (the recorder's drain, :func:`flush_publishers`). Call after ``rclpy.init`` with
+    ``SignalHandlerOptions.NO``. With ``interrupt``, a signal also raises KeyboardInterrupt
+    until :meth:`arm` (a node still starting up stops at once); after it, it only sets
+    :attr:`requested`.
+    """
+
+    def __init__(self, interrupt: bool = False) -> None:
+        self.requested = False
+        self._interrupt = interrupt
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._on_signal)
+
+    def arm(self) -> None:
+        """From now on a signal only sets :attr:`requested`."""
+        self._interrupt = False
+
+    def _on_signal(self, *_) -> None:
+        self.requested = True
+        if self._interrupt:
+            raise KeyboardInterrupt
+
+
 FLUSH_TIMEOUT = 1.0
 """At a stop, how long a node waits at most for its readers to acknowledge what it published
 [s] (all its publishers together)."""
@@ -546,16 +572,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     codes: 0 done or stopped, 1 failed run, 2 invalid parameter.
     """
     init(args, signal_handler_options=SignalHandlerOptions.NO)
-    stop: list[bool] = []
-    spinning = [False]
-
-    def on_signal(*_) -> None:
-        stop.append(True)
-        if not spinning[0]:
-            raise KeyboardInterrupt
-
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, on_signal)
+    stop = StopSignals(interrupt=True)
     node = None
     code = 0
     try:
@@ -566,11 +583,11 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
             set_sched_priority(node, node.p.sched_priority)
         executor = make_executor(getattr(node.p, 'executor', 'events'))
         executor.add_node(node)
-        spinning[0] = True
+        stop.arm()
         # spin_once in a loop, not spin(): the EventsExecutor's spin() of rclpy 7.1.6 holds the
         # GIL and runs no callback (docs/sil.md, "Start-up").
         if hasattr(node, 'done'):
-            while rclpy.ok() and not stop and not node.done:
+            while rclpy.ok() and not stop.requested and not node.done:
                 executor.spin_once(timeout_sec=0.1)
             if node.done:
                 if node.failure:
@@ -578,7 +595,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
                     code = 1
                 print(f'{DONE_LINE} {node.failure}'.rstrip(), flush=True)
         if not getattr(node.p, 'exit_when_done', False):
-            while rclpy.ok() and not stop:
+            while rclpy.ok() and not stop.requested:
                 executor.spin_once(timeout_sec=0.1)
     except ConfigError as exc:
         print(f'{name}: invalid parameter: {exc}', file=sys.stderr)

@@ -9,7 +9,6 @@ time, so a bag's contents do not depend on the machine's speed), the receive tim
 
 from __future__ import annotations
 
-import signal
 import sys
 import time
 from dataclasses import dataclass
@@ -144,12 +143,9 @@ class RecorderNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    # Our own SIGINT/SIGTERM handling: the backlog of messages already received by DDS is
-    # written before the bag closes (rclpy's handler would shut the context down at once).
+    # The backlog of messages already received by DDS is written before the bag closes.
     rc.init(args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = []
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.append(True))
+    stop = rc.StopSignals()
     node = None
     code = 0
     try:
@@ -158,7 +154,7 @@ def main(args: list[str] | None = None) -> None:
         rc.settle_heap()
         executor = rc.make_executor(node.p.executor)
         executor.add_node(node)
-        while not stop:
+        while not stop.requested:
             executor.spin_once(timeout_sec=0.1)
         idle_since = drain_start = time.monotonic()
         while (time.monotonic() - idle_since < DRAIN_IDLE
