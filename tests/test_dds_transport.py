@@ -1,13 +1,13 @@
 """The graph's nodes talk over UDP without Fast DDS's shared-memory transport (docs/sil.md)."""
 
 import os
-import signal
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from procs import stop_process
 
 from arc_tvc_plant.ros_common import DDS_PROFILE, dds_env
 
@@ -69,12 +69,7 @@ def test_a_node_started_without_our_scripts_maps_no_shared_memory_segment():
         assert 'libfastrtps' in maps   # the control: DDS is loaded
         assert '/dev/shm/fastrtps' not in maps
     finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        stop_process(proc)
 
 
 def test_dds_env_keeps_the_users_own_transport_settings():

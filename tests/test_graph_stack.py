@@ -2,7 +2,6 @@
 
 import contextlib
 import select
-import signal
 import subprocess
 import sys
 import time
@@ -11,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from procs import stop_process
 
 from arc_tvc_plant import ros_common as rc
 from arc_tvc_sim.bag import TOPICS, WALL_TIME_TOPICS, compare_payloads, payloads, read_messages
@@ -41,14 +41,7 @@ def external(*args: str):
     try:
         yield proc
     finally:
-        # SIGINT is how the graph stops its own nodes; a test helper slow to leave DDS is
-        # killed rather than failing the test it served.
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=10)
+        stop_process(proc)
 
 
 def wait_external_ready(proc: subprocess.Popen, timeout: float = 60.0) -> None:

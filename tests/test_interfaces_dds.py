@@ -1,6 +1,5 @@
 """Every custom message crosses DDS between two processes with all fields intact."""
 
-import signal
 import subprocess
 import sys
 import time
@@ -9,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rclpy
+from procs import stop_process
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from rosmsg_fill import differences, fill, message_types
@@ -51,12 +51,7 @@ def test_every_message_type_arrives_intact_from_another_process():
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        publisher.send_signal(signal.SIGINT)
-        try:
-            publisher.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            publisher.kill()
-            publisher.wait(timeout=10)
+        stop_process(publisher)
     assert sorted(received) == [name for name, _ in types], 'some types never arrived'
     for name, msg in expected.items():
         assert differences(received[name], msg) == [], name

@@ -183,8 +183,7 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
     inputs and outputs lapse once the plant has finished, until they are stopped); the
     state-to-actuation latency measured by the plant, from the publication of each state to the
     arrival of the wheel command computed from it, p50 / p99 / max [ms] (its last
-    /diagnostics); and
-    the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
+    /diagnostics); and the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
     came more than 10 ms (one state period) late, with the longest [ms]: a 100 Hz publisher that
     lost no time of its own would miss its 20 ms deadline once per such stall. The thread runs
     under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
