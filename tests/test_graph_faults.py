@@ -365,6 +365,44 @@ def test_after_a_2_s_stall_the_mpc_skips_its_backlog_and_no_old_command_reaches_
     assert_no_process_left(out)
 
 
+@pytest.mark.parametrize('mode', ['lockstep', 'realtime'])
+def test_a_second_run_on_the_same_domain_fails_naming_ros_domain_id_the_first_is_untouched(
+        tmp_path, mode):
+    """Two runs on one ROS_DOMAIN_ID: the one that joins fails at once naming it.
+
+    Its nodes never got past configure (managed, silent), so the first run completes with the
+    log of a run alone (lockstep: equal to the in-process harness).
+    """
+    # Long enough that the second one's nodes come up while it runs (lockstep: about 2x real
+    # time; start-up: about 4 s).
+    scenario = short_scenario(tmp_path, 20.0)
+    first = SilRun(tmp_path / 'first', '--scenario', str(scenario), '--mode', mode)
+    try:
+        first.wait_for('graph ready')
+        second = SilRun(tmp_path / 'second', '--scenario', str(scenario), '--mode', mode)
+        code, err = second.finish()
+    finally:
+        first_code, first_err = first.finish(timeout=120.0)
+    assert code == 1, err
+    assert 'is shared: another arc-tvc run started earlier on it' in err
+    assert 'give each run its own ROS_DOMAIN_ID' in err
+    status = json.loads((tmp_path / 'second' / 'status.json').read_text())
+    assert status['status'] == 'failed' and 'ROS_DOMAIN_ID' in status['reason']
+    assert first_code == 0, first_err
+    kpis = json.loads((tmp_path / 'first' / 'kpis.json').read_text())
+    assert kpis['run_status'] == 'completed'
+    assert kpis['rejected_inputs'] == {} and kpis['undecodable_messages'] == {}
+    if mode == 'lockstep':
+        from test_graph_lockstep import assert_log_equals
+
+        from arc_tvc_sim.bag import bag_to_log
+        from arc_tvc_sim.core.harness import run_closed_loop
+        ref = run_closed_loop(load_scenario(scenario), CONFIG)
+        assert_log_equals(bag_to_log(tmp_path / 'first' / 'bag'), ref.log)
+    assert_no_process_left(tmp_path / 'first')
+    assert_no_process_left(tmp_path / 'second')
+
+
 def test_a_report_step_that_raises_leaves_the_run_failed_with_its_reason(tmp_path, monkeypatch):
     """status.json is final even when the report of the bag raises; the exception goes on."""
     from arc_tvc_sim import sil

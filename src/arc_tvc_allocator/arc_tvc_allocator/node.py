@@ -129,7 +129,8 @@ class AllocatorNode(GraphNode):
         failed = self.fault_manager.failed_motors(m.t)
         result = self.allocator.step(mz, fx, m, failed=failed)
         self.step_stamp = convert.to_stamp(stamp)
-        self.pub.publish(convert.wheel_message(result, mz, fx, failed, stamp))
+        if not self.too_late(start, 1.0 / self.p.allocator_hz):
+            self.pub.publish(convert.wheel_message(result, mz, fx, failed, stamp))
         self.monitor.record(wall() - start, self.step_stamp)
 
 

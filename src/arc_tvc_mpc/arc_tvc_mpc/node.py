@@ -219,7 +219,8 @@ class MpcNode(GraphNode):
                 self.mpc.freeze_channel(channel, measured[channel])
         result = self.mpc.step(m)
         self.step_stamp = convert.to_stamp(stamp)
-        for channel, pub in self.pubs.items():
+        late = self.too_late(start, 1.0 / self.p.mpc_hz)
+        for channel, pub in ({} if late else self.pubs).items():
             if channel == STEERING:
                 pub.publish(convert.steering_message(result.delta_f, stamp))
             elif channel == CAMBER:

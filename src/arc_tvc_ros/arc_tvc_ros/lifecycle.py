@@ -19,12 +19,14 @@ as ``ros2 lifecycle set`` does.
 
 from __future__ import annotations
 
+import traceback
 from collections.abc import Callable
 
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 from arc_tvc_ros.gate import Endpoint, QosMismatches, StartGate, parse_wait_for
-from arc_tvc_ros.monitor import StepMonitor
+from arc_tvc_ros.monitor import StepMonitor, wall
 from arc_tvc_ros.params import read_parameters
 from arc_tvc_ros.topics import READY_LINE
 
@@ -112,10 +114,43 @@ class GraphNode(LifecycleNode):
             if taken is not None:
                 value = taken
 
+    def too_late(self, started: float, period_s: float) -> bool:
+        """Whether a step begun at wall time ``started`` [s] took its output past its age limit.
+
+        Realtime only: simulated time runs at wall rate, so an output that left later than
+        ``stale_periods`` periods of its topic after its state was taken answers a state older
+        than its reader accepts (a step the node was stopped in, or a starved one). It is not
+        sent: the monitor counts it as ``late_outputs`` and the reader falls back as for a
+        silent publisher.
+        """
+        limit = self.p.max_age_ns(period_s)
+        if not limit or (wall() - started) * 1e9 <= limit:
+            return False
+        self.monitor.late_outputs += 1
+        self.get_logger().warn('a step outlasted the age limit of its output: not sent',
+                               throttle_duration_sec=1.0)
+        return True
+
     # -- lifecycle -------------------------------------------------------------------------
 
+    def _LifecycleNodeMixin__change_state(  # noqa: N802 (rclpy's private method)
+            self, transition_id: int) -> TransitionCallbackReturn:
+        # rclpy raises (and the node dies) on a requested transition its state has not, e.g. a
+        # second run's configure reaching a node of this one by name: refuse it instead.
+        try:
+            return super()._LifecycleNodeMixin__change_state(transition_id)
+        except RCLError:
+            state = self._state_machine.current_state[1]
+            self.get_logger().warn(f'lifecycle transition {transition_id} refused: not '
+                                   f'possible from {state}')
+            return TransitionCallbackReturn.FAILURE
+
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
-        self.configure()
+        try:
+            self.configure()
+        except Exception:   # noqa: BLE001 (rclpy would swallow it: say what failed)
+            self.get_logger().error(f'configure failed:\n{traceback.format_exc()}')
+            return TransitionCallbackReturn.FAILURE
         self.gate = StartGate(self, self._endpoints, self._wait_for, self._ready,
                               self.start_condition, self.qos_mismatches)
         return SUCCESS
@@ -128,7 +163,12 @@ class GraphNode(LifecycleNode):
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         result = super().on_activate(state)
         self.active = True
-        self.activate()
+        try:
+            self.activate()
+        except Exception:   # noqa: BLE001 (as in on_configure)
+            self.get_logger().error(f'activate failed:\n{traceback.format_exc()}')
+            self.active = False
+            return TransitionCallbackReturn.FAILURE
         return result
 
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:

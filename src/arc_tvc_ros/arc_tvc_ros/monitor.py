@@ -59,6 +59,8 @@ class StepMonitor:
         self.rejections = Rejections()
         self.skipped_backlog = 0
         """Valid messages passed over for a newer one after a stall (GraphNode.newest)."""
+        self.late_outputs = 0
+        """Steps whose output was not sent: it would have left past its age limit."""
         self.extra: Callable[[], list[tuple[str, str]]] | None = None
         """The node's own (key, value) pairs, appended to each /diagnostics."""
         self._step = 0
@@ -199,6 +201,8 @@ class StepMonitor:
         return Header(stamp=stamp if stamp is not None else self._stamp(), frame_id='')
 
     def _periodic(self) -> None:
+        if not getattr(self._node, 'active', True):
+            return      # a managed node reports once it runs (another run's inactive nodes too)
         for topic in self.watchdogs:
             self._check(topic)
         self.publish_diagnostics()
@@ -234,6 +238,8 @@ class StepMonitor:
         values += self.rejections.values()
         if self.skipped_backlog:
             values.append(('skipped_backlog', f'{self.skipped_backlog}'))
+        if self.late_outputs:
+            values.append(('late_outputs', f'{self.late_outputs}'))
         if self.extra is not None:
             values += self.extra()
         status = DiagnosticStatus(level=level, name=self._name, message=text,

@@ -19,6 +19,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -278,6 +279,14 @@ class _Child:
     failure: str = ''
 
 
+CLIENT_PREFIX = 'arc_tvc_graph_'
+"""Name prefix of a run's lifecycle client node; its start time and pid follow."""
+TWIN_GRACE = 10.0
+"""A node bearing one of ours for this long [s], with no younger run to account for it, fails
+the run: a run that joined later fails by itself within seconds and its nodes go, though
+discovery may show its lifecycle client seconds after its nodes on a loaded machine."""
+
+
 class LifecycleClient:
     """Calls the nodes' lifecycle services (``<node>/change_state``) from the graph's process.
 
@@ -298,8 +307,9 @@ class LifecycleClient:
         self._context = Context()
         rclpy.init(context=self._context, domain_id=int(env.get('ROS_DOMAIN_ID', '0') or 0),
                    signal_handler_options=SignalHandlerOptions.NO)
-        self._node = rclpy.create_node('arc_tvc_graph', context=self._context,
-                                       start_parameter_services=False)
+        self._start = time.time_ns()
+        self._node = rclpy.create_node(f'{CLIENT_PREFIX}{self._start}_{os.getpid()}',
+                                       context=self._context, start_parameter_services=False)
         self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
         self._clients = {}
@@ -320,6 +330,21 @@ class LifecycleClient:
             self._wait(deadline, f'{node} did not {label} in time', node)
         if not future.result().success:
             raise GraphError(f'{node} refused to {label}', node)
+
+    def others(self, names: list[str]) -> tuple[int, int, list[str]]:
+        """Other runs on the domain: (how many started before this one, how many after, twins).
+
+        ``twins``: those of ``names`` that more than one node on the domain bears. Each run's
+        client is named ``arc_tvc_graph_<start ns>_<pid>``: the start orders them.
+        """
+        found = self._node.get_node_names_and_namespaces()
+        count = Counter(name for name, ns in found if ns == '/')
+        mine = self._start
+        starts = [int(name.split('_')[3]) for name in count
+                  if name.startswith(CLIENT_PREFIX) and name != self._node.get_name()
+                  and name.count('_') == 4 and name.split('_')[3].isdigit()]
+        return (sum(start < mine for start in starts), sum(start >= mine for start in starts),
+                sorted(n for n in names if count[n] > 1))
 
     def _wait(self, deadline: float, reason: str, node: str) -> None:
         self._check()
@@ -363,6 +388,8 @@ class Graph:
                             for p in params.values())
         self.children: dict[str, _Child] = {}
         self.lifecycle: LifecycleClient | None = None
+        self._alone_at = 0.0
+        self._twins_since: float | None = None
 
     def __enter__(self) -> Graph:
         self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -394,6 +421,46 @@ class Graph:
             if child.proc.poll() is not None:
                 raise GraphError(f'{child.name} {exit_text(child.proc.returncode)} before '
                                  'the run started', child.name, self._tail(child.name))
+        self._alone()
+
+    def _alone(self, now_or_never: bool = False) -> None:
+        """Raise GraphError if this run shares its domain with another one.
+
+        Checked every 0.5 s at most (``now_or_never``: now). The run that started later fails
+        at once; the earlier one carries on: the other's nodes never got past configure, so
+        they sent it nothing. Nodes bearing our names with no other run's client (started by
+        hand) fail the run after :data:`TWIN_GRACE`.
+        """
+        now = time.monotonic()
+        if self.lifecycle is None or (now < self._alone_at and not now_or_never):
+            return
+        self._alone_at = now + 0.5
+        older, younger, twins = self.lifecycle.others(list(self.children))
+        if not twins or younger:
+            self._twins_since = None
+        elif self._twins_since is None:
+            self._twins_since = now
+        if older or (self._twins_since is not None and now - self._twins_since >= TWIN_GRACE):
+            domain = self.env.get('ROS_DOMAIN_ID') or '0'
+            what = ('another arc-tvc run started earlier on it' if older
+                    else f'nodes named {", ".join(twins)} run there besides ours')
+            raise GraphError(f'ROS_DOMAIN_ID={domain} is shared: {what}; two runs on one '
+                             "domain would take each other's messages: give each run its own "
+                             'ROS_DOMAIN_ID')
+
+    def _shared_domain(self, refused_by: str) -> None:
+        """Raise the shared-domain error if that is why ``refused_by`` refused a transition.
+
+        It is if another run's client appears within 3 s, or ``refused_by``'s name is borne
+        twice.
+        """
+        until = time.monotonic() + 3.0
+        while time.monotonic() < until:
+            self._alone(now_or_never=True)
+            time.sleep(0.1)
+        if refused_by in self.lifecycle.others(list(self.children))[2]:
+            self._twins_since = time.monotonic() - TWIN_GRACE
+            self._alone(now_or_never=True)
 
     def _pump(self, child: _Child) -> None:
         with child.log.open('w') as log:
@@ -418,8 +485,16 @@ class Graph:
         Returns the wall time it took [s].
         """
         start = time.monotonic()
+        self._alone(now_or_never=True)
         for name in self.children:
-            self.lifecycle.change(name, Transition.TRANSITION_CONFIGURE, start + timeout)
+            try:
+                self.lifecycle.change(name, Transition.TRANSITION_CONFIGURE, start + timeout)
+            except GraphError:
+                # Refused: most likely by a node of an earlier run on this domain (already
+                # configured), whose lifecycle client discovery shows up to seconds after
+                # its nodes on a loaded machine: name the shared domain if it is that.
+                self._shared_domain(name)
+                raise
         for child in self.children.values():
             while not child.ready.wait(0.05):
                 self._alive()
@@ -436,6 +511,7 @@ class Graph:
         end of the run, if sooner) in realtime.
         """
         plant = next(self.children[n] for n in DRIVERS if n in self.children)
+        self._alone(now_or_never=True)    # nothing runs before this
         order = sorted(self.children, key=lambda n: (n in DRIVERS, n != 'arc_tvc_recorder'))
         for name in order:   # the recorder first, the driver last
             self.lifecycle.change(name, Transition.TRANSITION_ACTIVATE, time.monotonic() + 30.0)
@@ -443,6 +519,7 @@ class Graph:
         fault: GraphError | None = None
         fault_at = 0.0
         while not plant.done.wait(0.01):
+            self._alone()
             now = time.monotonic()
             if fault is None:
                 dead = next((c for c in self.children.values() if c.proc.poll() is not None),
