@@ -1,7 +1,8 @@
 """Nodes of a larger AV stack, standing in for it in the graph tests (run as processes).
 
-python external_nodes.py path Y [T]      publish a straight nav_msgs/Path at y = Y (again every
-T s, as a replanning stack does)
+python external_nodes.py path Y [T] [N]  publish a straight nav_msgs/Path at y = Y (again every
+T s, as a replanning stack does); with N, a path of N poses 0.1 m apart, each one sent 1 mm
+further left than the one before (so each is new to the MPC)
 python external_nodes.py steer DELTA [N]  replace the MPC: steer DELTA, no camber, no yaw
 moment, on every MPC tick (silent after N ticks)
 python external_nodes.py bad_steer N [S]  beside the MPC: one bad steering command on each of
@@ -19,6 +20,7 @@ The other two need no such line: the graph's nodes wait for them before they sta
 
 import sys
 
+import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -49,20 +51,27 @@ each: delta_f NaN, delta_f 0.9 rad (limit 0.524), frame map, stamp t + 1 s, stam
 
 
 class PathPlanner(Node):
-    def __init__(self, y: float, period: float = 0.0) -> None:
+    def __init__(self, y: float, period: float = 0.0, poses: int = 0) -> None:
         super().__init__('external_planner')
         pub = self.create_publisher(Path, tp.PATH, path_qos())
         header = Header(frame_id='map')
         msg = Path(header=header)
-        for i in range(-50, 501):
+        x = np.arange(-50, 501) * 1.0 if not poses else -50.0 + 0.1 * np.arange(poses)
+        for xi in x:
             pose = PoseStamped(header=header)
-            pose.pose.position.x = float(i)
+            pose.pose.position.x = float(xi)
             pose.pose.position.y = y
             pose.pose.orientation.w = 1.0
             msg.poses.append(pose)
         pub.publish(msg)
+
+        def again() -> None:
+            if poses:
+                for pose in msg.poses:
+                    pose.pose.position.y += 0.001
+            pub.publish(msg)
         if period > 0.0:
-            self.create_timer(period, lambda: pub.publish(msg))
+            self.create_timer(period, again)
 
 
 class SteeringStack(Node):
@@ -208,7 +217,8 @@ def main() -> None:
     rclpy.init()
     kind, value = sys.argv[1], float(sys.argv[2])
     if kind == 'path':
-        node = PathPlanner(value, float(sys.argv[3]) if len(sys.argv) > 3 else 0.0)
+        node = PathPlanner(value, float(sys.argv[3]) if len(sys.argv) > 3 else 0.0,
+                           int(sys.argv[4]) if len(sys.argv) > 4 else 0)
     elif kind == 'bad_steer':
         node = BadSteering(int(value), int(sys.argv[3]) if len(sys.argv) > 3 else 2)
     elif kind == 'bad_all':

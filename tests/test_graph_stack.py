@@ -122,6 +122,40 @@ def test_a_path_republished_by_a_replanner_changes_nothing(tmp_path):
         t: 'identical' for t in control}
 
 
+def test_10000_pose_paths_sent_every_half_second_never_stall_the_realtime_control_step(
+        tmp_path):
+    """The MPC reads and prepares each new path off its step.
+
+    No input of the plant or the allocator goes stale, and the car follows the newest path.
+    """
+    scenario = load_scenario(short_scenario(tmp_path, 6.0))
+    params = node_parameters(scenario, CONFIG, 'realtime', tmp_path / 'bag')
+    params['arc_tvc_mpc']['ros__parameters']['path'] = 'topic'
+    with external('path', '1.5', '0.5', '10000'):
+        run_graph(params, tmp_path)
+    bag = tmp_path / 'bag'
+    paths = sum(1 for _ in read_messages(bag, [f'/{tp.PATH}']))
+    diagnostics = {}
+    for _, _, msg in read_messages(bag, ['/diagnostics']):
+        # Not the last ones, sent after the plant had stopped at the end of the run.
+        if msg.header.stamp.sec < scenario.duration - 0.5:
+            for status in msg.status:
+                diagnostics.setdefault(status.name, []).append(
+                    {kv.key: kv.value for kv in status.values})
+    last = {node: values[-1] for node, values in diagnostics.items()}
+    print(f'{paths} paths of 10,000 poses; MPC step max '
+          f'{float(last["arc_tvc_mpc"]["compute_max_s"]) * 1e3:.1f} ms')
+    assert paths >= 10
+    for node, inputs in (('arc_tvc_plant', (tp.STEERING, tp.CAMBER, tp.WHEEL_COMMAND)),
+                         ('arc_tvc_allocator', (tp.YAW_MOMENT,))):
+        for values in diagnostics[node][1:]:      # the first one may precede the first command
+            for topic in inputs:
+                assert values[f'stale/{topic}'] == 'false', (node, topic, values)
+    assert 'rejected/' not in ' '.join(last['arc_tvc_mpc'])
+    y = np.array([m.y for _, _, m in read_messages(bag, ['/vehicle/state'])])
+    assert abs(y[-1] - 1.5) < 0.1
+
+
 def test_plant_obeys_an_external_node_that_replaces_the_mpc(tmp_path):
     scenario = load_scenario(short_scenario(tmp_path, 2.0))
     params = without(node_parameters(scenario, CONFIG, bag=tmp_path / 'bag'), 'arc_tvc_mpc')

@@ -33,13 +33,13 @@ MIN_SEGMENT = 1.0e-3
 
 
 KINDS = ('nonfinite', 'out_of_range', 'wrong_size', 'wrong_frame', 'wrong_clock', 'stamp_future',
-         'stamp_old', 'expired', 'off_schedule', 'short_segment', 'turns_back')
+         'stamp_old', 'expired', 'off_schedule', 'short_segment', 'turns_back', 'undecodable')
 """Kinds of rejection: NaN or inf; beyond a limit or a plausible range; an array or a path of
 the wrong length; a frame other than the topic's; a stamp on another clock than the node's
 (e.g. wall time against simulation time); a stamp ahead of the node's clock or older than the
 last accepted; in realtime, a stamp older than the message's maximum age; in lockstep, a command
 stamped between the ticks of its channel; a path segment too short to give a heading, or
-turning back."""
+turning back; a payload that does not decode as its type (truncated, a length beyond its end)."""
 
 
 class Reason(str):

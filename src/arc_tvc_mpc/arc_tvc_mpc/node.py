@@ -16,7 +16,6 @@ from dataclasses import dataclass
 
 from nav_msgs.msg import Path
 from rclpy.clock import Clock, ClockType
-from rclpy.serialization import deserialize_message
 
 from arc_tvc_core.config import require
 from arc_tvc_core.configs import CONFIGS, DELTA_F, DELTA_MZ, GAMMA_R
@@ -172,7 +171,7 @@ class MpcNode(GraphNode):
                  ) -> tuple[str, Reason | None, LinearMpc | None, PreparedPath | None]:
         """In the worker: (topic, rejection, the MPC, the path made ready for it)."""
         topic = topics.TRAJECTORY if cls is Trajectory else topics.PATH
-        reason, path = convert.path_reference(deserialize_message(raw, cls), self.p.speed)
+        reason, path = convert.path_reference_of_cdr(raw, cls is Trajectory, self.p.speed)
         if reason:
             return topic, reason, None, None
         mpc = mpc or LinearMpc(self.params, self.vehicle, self.p.config, path)

@@ -9,6 +9,7 @@ one received from DDS.
 from __future__ import annotations
 
 import math
+import struct
 from dataclasses import dataclass
 
 import numpy as np
@@ -257,6 +258,92 @@ def path_reference(msg, speed: float) -> tuple[Reason | None, ReferencePath | No
         reason = path_reason(x, y)
     reason = reason or frame_reason(msg.header.frame_id, PATH_FRAME)
     return (reason, None) if reason else (None, ReferencePath(x, y, v))
+
+
+def path_reference_of_cdr(raw: bytes, trajectory: bool, speed: float
+                          ) -> tuple[Reason | None, ReferencePath | None]:
+    """:func:`path_reference` of a serialized ``nav_msgs/Path`` (or ``Trajectory``) payload.
+
+    Reads the positions (and speeds) straight from the CDR bytes: rclpy's deserializer builds a
+    Python object per pose, about 1 s of the interpreter for 10,000 poses, which would hold the
+    MPC's step thread off for as long. A payload that does not decode is rejected
+    (``undecodable``), never raised.
+    """
+    field = 'points' if trajectory else 'poses'
+    try:
+        frame, x, y, v = _path_cdr(raw, trajectory)
+    except (struct.error, ValueError, UnicodeDecodeError) as err:
+        return Reason(field, 'undecodable', f'payload does not decode ({err})'), None
+    if trajectory:
+        reason = path_reason(x, y, field) or speed_profile_reason(v)
+    else:
+        v = np.full(len(x), float(speed))
+        reason = path_reason(x, y)
+    reason = reason or frame_reason(frame, PATH_FRAME)
+    return (reason, None) if reason else (None, ReferencePath(x, y, v))
+
+
+def _path_cdr(raw: bytes, trajectory: bool
+              ) -> tuple[str, np.ndarray, np.ndarray, np.ndarray | None]:
+    """(frame_id, x, y, speeds or None) of a Path or Trajectory payload (XCDR1, either endian).
+
+    Offsets align to the primitive's size counted from the end of the 4-byte encapsulation
+    header. A Trajectory's points have a fixed size (88 bytes from the first pose on); a
+    Path's poses carry a frame_id string each, so their offsets are found one by one.
+    """
+    if len(raw) < 4 or raw[0] != 0 or raw[1] not in (0, 1):
+        raise ValueError('not a CDR payload')
+    end = '<' if raw[1] == 1 else '>'
+    u32 = struct.Struct(f'{end}I')
+    body = memoryview(raw)[4:]
+    size = len(body)
+
+    def string_end(at: int) -> int:             # at: aligned to 4
+        (n,) = u32.unpack_from(body, at)
+        if n == 0 or at + 4 + n > size:
+            raise ValueError('a string runs past the end')
+        return at + 4 + n
+
+    at = string_end(8)                          # after header.stamp (8 bytes), frame_id
+    frame = bytes(body[12:at - 1]).decode()
+    at = -(-at // 4) * 4
+    (count,) = u32.unpack_from(body, at)
+    at += 4
+    if count * (88 if trajectory else 64) > size:
+        raise ValueError(f'{count} elements cannot fit in {size} bytes')
+    if trajectory:
+        pose = -(-(at + 8) // 8) * 8            # after time_from_start, aligned to 8
+        if count and pose + 88 * (count - 1) + 80 > size:
+            raise ValueError(f'{count} points run past the end')
+
+        def column(offset: int, dtype: str) -> np.ndarray:
+            return np.ndarray((count,), f'{end}{dtype}', body, pose + offset, (88,)).copy()
+        return frame, column(0, 'f8'), column(8, 'f8'), column(56, 'f4').astype(float)
+    xy = struct.Struct(f'{end}dd')
+    x = np.empty(count)
+    y = np.empty(count)
+    i = 0
+    while i < count:
+        at = -(-string_end(at + 8) // 8) * 8    # header, then the pose aligned to 8
+        x[i], y[i] = xy.unpack_from(body, at)
+        at += 56
+        i += 1
+        if i == 1 and count > 1 and at + 12 <= size:
+            # From the second pose on each starts aligned to 8: if every frame_id has the
+            # second one's length (the rule), the poses lie at one stride: read them at once.
+            (length,) = u32.unpack_from(body, at + 8)
+            offset = -(-(12 + length) // 8) * 8     # of the pose in its PoseStamped
+            stride = offset + 56
+            n = count - 1
+            if length and at + stride * n <= size and np.all(
+                    np.ndarray((n,), f'{end}u4', body, at + 8, (stride,)) == length):
+                x[1:] = np.ndarray((n,), f'{end}f8', body, at + offset, (stride,))
+                y[1:] = np.ndarray((n,), f'{end}f8', body, at + offset + 8, (stride,))
+                at += stride * n
+                break
+    if at > size:
+        raise ValueError(f'{count} poses run past the end')
+    return frame, x, y, None
 
 
 # --- the run log of recorded messages ---------------------------------------------------------
