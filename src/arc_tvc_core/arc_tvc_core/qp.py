@@ -10,13 +10,15 @@ solvers' public APIs are used. docs/mpc.md and docs/allocator.md have the measur
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import daqp
 import numpy as np
-import osqp
-import scipy.sparse as sp
 
 from arc_tvc_core.config import require
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 # DAQP exit flags (https://darnstrom.github.io/daqp/parameters).
 _DAQP_STATUS = {1: 'solved', 2: 'solved', -1: 'primal_infeasible', -2: 'cycling',
@@ -131,6 +133,10 @@ class OsqpQp:
         self._settings = settings
         self._y0 = np.zeros(A.shape[0]) if y0 is None else y0
         o = settings
+        # Imported here: osqp brings scipy.sparse (0.3 s, 20 MB), which a DAQP node never needs.
+        import osqp
+        import scipy.sparse as sp
+        self._sp = sp
         self._solver = osqp.OSQP()
         # The whole diagonal is structural (a weight that is zero now may not be later).
         P = sp.csc_matrix((np.asarray(P_diag, dtype=float), np.arange(n), np.arange(n + 1)),
@@ -144,7 +150,8 @@ class OsqpQp:
                            warm_starting=True, verbose=False)
 
     def _csc(self, A: np.ndarray) -> sp.csc_matrix:
-        return sp.csc_matrix((A[self._A_idx], self._A_idx[0], self._indptr), shape=self._shape)
+        return self._sp.csc_matrix((A[self._A_idx], self._A_idx[0], self._indptr),
+                                   shape=self._shape)
 
     def update(self, P_diag: np.ndarray | None = None, q: np.ndarray | None = None,
                A: np.ndarray | None = None, lb: np.ndarray | None = None,
