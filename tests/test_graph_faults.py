@@ -242,14 +242,18 @@ def test_a_hung_mpc_in_lockstep_fails_the_run_within_the_timeout_naming_it(tmp_p
     run = SilRun(out, '--scenario', 'dlc_60_wet', '--timeout', '2')
     run.wait_for('20.0 % of')
     pid = run.pid('arc_tvc_mpc')
-    stopped = time.monotonic()
+    stopped = time.time()
     os.kill(pid, signal.SIGSTOP)   # alive and matched, but silent
     code, err = run.finish()
-    elapsed = time.monotonic() - stopped
-    print(f'failed {elapsed:.2f} s after the MPC stopped (timeout 2 s)')
     kpis = assert_failed_run(out, code, err, 'no control/steering (publishers: arc_tvc_mpc)')
     assert 'within 2 s' in kpis['failure']
-    assert 2.0 <= elapsed < 2.0 + 5.0
+    # When the plant gave up (its log line's wall stamp), not when run_sil had written the
+    # report of the recorded part, which takes seconds more on a loaded machine.
+    line = next(line for line in (out / 'logs' / 'arc_tvc_plant.log').read_text().splitlines()
+                if line.startswith('[ERROR]') and 'lockstep tick' in line)
+    elapsed = float(line.split('[')[2].rstrip('] ')) - stopped
+    print(f'failed {elapsed:.2f} s after the MPC stopped (timeout 2 s)')
+    assert 2.0 <= elapsed < 2.0 + 1.0
     assert_no_process_left(out)
 
 
