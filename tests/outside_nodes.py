@@ -1,0 +1,240 @@
+#!/usr/bin/env python3
+"""Nodes of an outside AV stack, written against arc-tvc's public interface only.
+
+Each is an ordinary rclpy node: the message types of ``arc_tvc_msgs`` and the standard ones,
+topic names as strings, the ROS default QoS (reliable, volatile, keep last 10) unless a test
+asks for another, and ``use_sim_time`` where docs/interfaces.md says so. Nothing of arc-tvc's
+Python packages is imported. Run as a separate process by tests/test_outside_interface.py:
+
+    python tests/outside_nodes.py command steering --stamp state --record FILE
+    python tests/outside_nodes.py listen --record FILE [--durability transient_local]
+    python tests/outside_nodes.py trajectory --offset 1.0 --speed 12.5
+
+Every node writes one JSON line per message it published or received to ``--record`` (flushed,
+so a test can read it while the node runs) and prints ``outside: up <name>`` once its endpoints
+exist.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+
+import rclpy
+from ackermann_msgs.msg import AckermannDriveStamped
+from builtin_interfaces.msg import Time
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+
+from arc_tvc_msgs.msg import (
+    CamberCommand,
+    SteeringCommand,
+    Trajectory,
+    TrajectoryPoint,
+    VehicleState,
+    WheelCommand,
+    YawMomentDemand,
+)
+
+DEFAULT_DEPTH = 10
+"""The ROS default profile's history: what a user's node gets when it passes 10."""
+
+CHANNELS = {
+    # channel: (topic, message type, period of its ticks [ns], docs/interfaces.md "Topics")
+    'steering': ('control/steering', SteeringCommand, 20_000_000),
+    'ackermann': ('control/ackermann', AckermannDriveStamped, 20_000_000),
+    'camber': ('control/camber', CamberCommand, 20_000_000),
+    'yaw_moment': ('control/yaw_moment', YawMomentDemand, 20_000_000),
+    'wheel_command': ('control/wheel_command', WheelCommand, 10_000_000),
+}
+
+
+def steer(t: float) -> float:
+    """Front road-wheel angle [rad] an outside lateral controller commands at time ``t`` [s]."""
+    return 0.003 + 0.02 * math.sin(2.0 * math.pi * t)
+
+
+def camber(t: float) -> float:
+    """Rear camber [rad] commanded at ``t`` [s], inside gamma_max (0.0873 rad)."""
+    return 0.03 * math.sin(2.0 * math.pi * t + 0.5)
+
+
+def yaw_moment(t: float) -> tuple[float, float]:
+    """Corrective yaw moment [N*m] and longitudinal force demand [N] at ``t`` [s]."""
+    return 300.0 * math.sin(2.0 * math.pi * t) + 50.0, 200.0
+
+
+def wheel_torque(t: float) -> list[float]:
+    """Motor torques [N*m] FL, FR, RL, RR at ``t`` [s], each wheel its own, inside T_max."""
+    return [w + 10.0 * math.sin(2.0 * math.pi * t) for w in (20.0, 30.0, 40.0, 50.0)]
+
+
+def value(channel: str, t: float) -> list[float]:
+    """The command values of ``channel`` at ``t`` [s], as a list (the record's ``value``)."""
+    if channel in ('steering', 'ackermann'):
+        return [steer(t)]
+    if channel == 'camber':
+        return [camber(t)]
+    if channel == 'yaw_moment':
+        return list(yaw_moment(t))
+    return wheel_torque(t)
+
+
+def stamp_ns(stamp: Time) -> int:
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+def qos(depth: int, durability: str) -> QoSProfile:
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=(DurabilityPolicy.TRANSIENT_LOCAL
+                                  if durability == 'transient_local'
+                                  else DurabilityPolicy.VOLATILE))
+
+
+class Recorder:
+    """JSON lines, flushed per line."""
+
+    def __init__(self, path: str | None) -> None:
+        self.file = open(path, 'a', encoding='utf-8') if path else None
+
+    def write(self, **row) -> None:
+        if self.file is not None:
+            self.file.write(json.dumps(row) + '\n')
+            self.file.flush()
+
+
+class CommandNode(Node):
+    """Answers every state on its channel's ticks with a command of ``value(channel, t)``.
+
+    ``stamp``: ``state`` stamps the command with the state's stamp, ``now`` with the node's
+    clock (``use_sim_time``: /clock), ``wall`` with the node's clock without ``use_sim_time``
+    (wall time: the documented mistake); ``silent`` publishes nothing (a node whose publisher
+    exists but that has not sent yet).
+    """
+
+    def __init__(self, channel: str, stamp: str, record: Recorder) -> None:
+        super().__init__(f'outside_{channel}', parameter_overrides=[
+            Parameter('use_sim_time', value=stamp != 'wall')])
+        self.channel, self.stamp, self.record = channel, stamp, record
+        topic, msg_type, self.period_ns = CHANNELS[channel]
+        self.msg_type = msg_type
+        self.pub = self.create_publisher(msg_type, topic, DEFAULT_DEPTH)
+        if stamp != 'silent':
+            self.create_subscription(VehicleState, 'vehicle/state', self.on_state,
+                                     DEFAULT_DEPTH)
+
+    def on_state(self, state: VehicleState) -> None:
+        t_ns = stamp_ns(state.header.stamp)
+        if t_ns % self.period_ns:
+            return
+        values = value(self.channel, t_ns * 1e-9)
+        msg = self.msg_type()
+        if self.stamp == 'state':
+            msg.header.stamp = state.header.stamp
+        else:
+            msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = 'base_link'
+        if self.channel == 'steering':
+            msg.delta_f = values[0]
+        elif self.channel == 'ackermann':
+            msg.drive.steering_angle = values[0]
+            msg.drive.speed = state.vx
+        elif self.channel == 'camber':
+            msg.gamma_r = values[0]
+        elif self.channel == 'yaw_moment':
+            msg.delta_mz, msg.fx_demand = values
+        else:
+            msg.torque = values
+        self.pub.publish(msg)
+        self.record.write(state_ns=t_ns, stamp_ns=stamp_ns(msg.header.stamp), value=values)
+
+
+class ListenNode(Node):
+    """Records every ``vehicle/state`` (and ``/clock``) it receives, with the wall receive time."""
+
+    def __init__(self, depth: int, durability: str, clock: bool, record: Recorder) -> None:
+        super().__init__('outside_listener', parameter_overrides=[
+            Parameter('use_sim_time', value=True)])
+        self.record = record
+        self.create_subscription(VehicleState, 'vehicle/state', self.on_state,
+                                 qos(depth, durability))
+        if clock:
+            self.create_subscription(Clock, '/clock', self.on_clock, qos(depth, 'volatile'))
+
+    def on_state(self, s: VehicleState) -> None:
+        self.record.write(topic='vehicle/state', stamp_ns=stamp_ns(s.header.stamp),
+                          wall=time.time(), x=s.x, y=s.y, psi=s.psi, vx=s.vx,
+                          now_ns=self.get_clock().now().nanoseconds)
+
+    def on_clock(self, c: Clock) -> None:
+        self.record.write(topic='/clock', stamp_ns=stamp_ns(c.clock), wall=time.time())
+
+
+def straight_trajectory(offset: float, speed: float) -> Trajectory:
+    """Points every 0.5 m from x = -50 to 600 m on the line y = ``offset``, all at ``speed``."""
+    msg = Trajectory()
+    msg.header.frame_id = 'map'
+    for i in range(1301):
+        point = TrajectoryPoint(longitudinal_velocity_mps=speed)
+        point.pose.position.x = -50.0 + 0.5 * i
+        point.pose.position.y = offset
+        point.pose.orientation.w = 1.0
+        msg.points.append(point)
+    return msg
+
+
+class TrajectoryNode(Node):
+    """Publishes one latched trajectory, as a planner does (examples/planner.py)."""
+
+    def __init__(self, offset: float, speed: float) -> None:
+        super().__init__('outside_planner')
+        self.pub = self.create_publisher(Trajectory, 'planning/trajectory',
+                                         qos(1, 'transient_local'))
+        self.pub.publish(straight_trajectory(offset, speed))
+
+
+def main(argv: list[str]) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest='node', required=True)
+    command = sub.add_parser('command')
+    command.add_argument('channel', choices=sorted(CHANNELS))
+    command.add_argument('--stamp', choices=['state', 'now', 'wall', 'silent'], default='state')
+    command.add_argument('--record')
+    listen = sub.add_parser('listen')
+    listen.add_argument('--depth', type=int, default=DEFAULT_DEPTH)
+    listen.add_argument('--durability', choices=['volatile', 'transient_local'],
+                        default='volatile')
+    listen.add_argument('--clock', action='store_true')
+    listen.add_argument('--record')
+    trajectory = sub.add_parser('trajectory')
+    trajectory.add_argument('--offset', type=float, required=True)
+    trajectory.add_argument('--speed', type=float, required=True)
+    args = parser.parse_args(argv)
+
+    rclpy.init()
+    record = Recorder(getattr(args, 'record', None))
+    if args.node == 'command':
+        node = CommandNode(args.channel, args.stamp, record)
+    elif args.node == 'listen':
+        node = ListenNode(args.depth, args.durability, args.clock, record)
+    else:
+        node = TrajectoryNode(args.offset, args.speed)
+    print(f'outside: up {node.get_name()}', flush=True)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main(sys.argv[1:])
