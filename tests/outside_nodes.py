@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 
@@ -55,24 +54,27 @@ CHANNELS = {
 }
 
 
+# Each command rises with time, so that every tick's value is its own and the tick a value
+# was computed for can be read back from it.
+
 def steer(t: float) -> float:
     """Front road-wheel angle [rad] an outside lateral controller commands at time ``t`` [s]."""
-    return 0.003 + 0.02 * math.sin(2.0 * math.pi * t)
+    return 0.002 + 0.01 * t
 
 
 def camber(t: float) -> float:
-    """Rear camber [rad] commanded at ``t`` [s], inside gamma_max (0.0873 rad)."""
-    return 0.03 * math.sin(2.0 * math.pi * t + 0.5)
+    """Rear camber [rad] commanded at ``t`` [s], inside gamma_max (0.0873 rad) for 5 s."""
+    return -0.01 + 0.02 * t
 
 
 def yaw_moment(t: float) -> tuple[float, float]:
     """Corrective yaw moment [N*m] and longitudinal force demand [N] at ``t`` [s]."""
-    return 300.0 * math.sin(2.0 * math.pi * t) + 50.0, 200.0
+    return 50.0 + 300.0 * t, 200.0
 
 
 def wheel_torque(t: float) -> list[float]:
     """Motor torques [N*m] FL, FR, RL, RR at ``t`` [s], each wheel its own, inside T_max."""
-    return [w + 10.0 * math.sin(2.0 * math.pi * t) for w in (20.0, 30.0, 40.0, 50.0)]
+    return [w + 10.0 * t for w in (20.0, 30.0, 40.0, 50.0)]
 
 
 def value(channel: str, t: float) -> list[float]:

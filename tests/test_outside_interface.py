@@ -295,11 +295,14 @@ def test_commands_stamped_with_sim_time_now_are_applied(tmp_path, procs, mode):
         assert [m.delta_cmd for m in truth] == [
             steer(tick_of(ns(m.header.stamp), MPC_NS)) for m in truth]
     else:
+        # The plant takes the latest command at each tick: every value it took is one the
+        # outside node sent, and most of those sent were taken (each value is its tick's own;
+        # on a loaded machine a command can be overtaken by the next before a tick).
         assert len(truth) >= n
         published = {r['value'][0] for r in sent}
-        applied = [m.delta_cmd for m in truth]
-        assert set(applied) <= published
-        assert len(set(applied)) >= 0.9 * (n // 2)
+        applied = {m.delta_cmd for m in truth}
+        assert applied <= published
+        assert len(applied) >= 0.5 * len(published)
     assert kpis(out)['rejected_inputs'] == {}
 
 
