@@ -218,10 +218,11 @@ def main(argv: list[str]) -> None:
     trajectory = sub.add_parser('trajectory')
     trajectory.add_argument('--offset', type=float, required=True)
     trajectory.add_argument('--speed', type=float, required=True)
+    trajectory.add_argument('--record', help='unused: a planner receives nothing')
     args = parser.parse_args(argv)
 
     rclpy.init()
-    record = Recorder(getattr(args, 'record', None))
+    record = Recorder(args.record)
     if args.node == 'command':
         node = CommandNode(args.channel, args.stamp, record)
     elif args.node == 'listen':
