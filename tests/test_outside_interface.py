@@ -191,6 +191,13 @@ def read_bag(bag: Path, *topics: str) -> dict[str, list]:
     return found
 
 
+def log_times(bag: Path, topic: str) -> list[int]:
+    """The log times [ns] of ``topic``'s messages in the bag."""
+    with AnyReader([bag]) as reader:
+        connections = [c for c in reader.connections if c.topic.lstrip('/') == topic]
+        return [t for _, t, _ in reader.messages(connections=connections)]
+
+
 def by_stamp(messages: list) -> dict[int, object]:
     """One message per stamp: the first recorded."""
     out: dict[int, object] = {}
@@ -499,6 +506,7 @@ def test_replay_of_a_realtime_run(tmp_path, procs):
                   '--mode', 'realtime')
     assert_completed(sil, out)
     recorded = read_bag(out / 'bag')
+    recorded_log_ns = log_times(out / 'bag', 'vehicle/state')
 
     listener = procs.node('listener', 'listen', '--depth', '1000', '--clock')
     wait_line(listener, 'outside: up')
@@ -512,8 +520,13 @@ def test_replay_of_a_realtime_run(tmp_path, procs):
     assert [r['x'] for r in states] == [s.x for s in recorded['vehicle/state']]
     assert [r['stamp_ns'] for r in heard if r['topic'] == '/clock'] == [
         ns(c.clock) for c in recorded['clock']]
-    # On use_sim_time the listener's clock is the replayed /clock.
-    assert all(abs(r['now_ns'] - r['stamp_ns']) <= TICK_NS for r in states[1:])
+    # On use_sim_time the listener's clock is the replayed /clock (not wall time, 1.7e9 s
+    # away); a state may trail the /clock of later ticks when the machine stalls.
+    lag = [abs(r['now_ns'] - r['stamp_ns']) for r in states]
+    assert max(lag) < 500_000_000 and np.median(lag) <= TICK_NS, lag
+    # With the recorded spacing: a realtime bag's log times are its receive times.
+    recorded_span = (recorded_log_ns[-1] - recorded_log_ns[0]) * 1e-9
+    assert states[-1]['wall'] - states[0]['wall'] == pytest.approx(recorded_span, abs=0.3)
 
     again = tmp_path / 'again'
     rerun = procs.start('replay_realtime', str(SCRIPTS / 'replay'), str(out / 'bag'),
