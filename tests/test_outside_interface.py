@@ -345,6 +345,16 @@ def test_commands_stamped_on_wall_time_are_refused_loudly(tmp_path, procs, mode)
                for s in plant_diagnostics for kv in s.values)
 
 
+def test_run_without_the_outside_publisher_fails_naming_the_topic(tmp_path, procs):
+    """docs/sil.md: a topic with no publisher keeps the node from starting; run_sil names it."""
+    out = tmp_path / 'run'
+    sil = run_sil(procs, out, '--scenario', str(scenario(tmp_path)), '--external', 'steering',
+                  '--ready-timeout', '20')
+    assert wait_exit(sil) == 1, output(sil)
+    assert status(out)['status'] == 'failed'
+    assert 'control/steering' in status(out)['reason'], status(out)
+
+
 # 3. Steering as an Ackermann command.
 
 def test_ackermann_command_replaces_the_steering(tmp_path, procs):
@@ -591,3 +601,20 @@ def test_example_listener_receives_every_state(tmp_path, procs):
     said = output(listener)
     assert f'{n} states received' in said, said
     assert 't = 0 s: x     0.0 m' in said, said
+
+
+# The node scripts' own usage (their docstrings: ``scripts/run_plant [--params FILE] ...``).
+
+@pytest.mark.parametrize('script', ['run_plant', 'run_mpc', 'run_allocator', 'record'])
+def test_node_scripts_answer_help_with_their_usage(procs, script):
+    """``--help`` prints the usage and exits 0 without starting a node, as run_sil's does."""
+    proc = procs.start(script, str(SCRIPTS / script), '--help')
+    try:
+        rc = proc.wait(timeout=20.0)
+    except subprocess.TimeoutExpired:
+        stop_process(proc)
+        pytest.fail(f'{script} --help still running after 20 s (a node started):\n'
+                    f'{output(proc)}')
+    said = output(proc)
+    assert rc == 0, said
+    assert f'scripts/{script}' in said and 'Traceback' not in said, said
