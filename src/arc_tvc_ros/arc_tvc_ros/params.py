@@ -153,6 +153,18 @@ class LoopParams(NodeParams):
         return self.mode == 'lockstep'
 
 
+def exit_on_help(doc: str, argv: list[str]) -> None:
+    """Print a node script's usage ``doc`` and exit 0 on ``-h``/``--help`` before any ROS args.
+
+    A node script passes its other arguments to rclpy, which ignores ``--help`` and would start
+    the node.
+    """
+    own = argv[:argv.index('--ros-args')] if '--ros-args' in argv else argv
+    if '-h' in own or '--help' in own:
+        print(doc.strip())
+        sys.exit(0)
+
+
 def script_args(argv: list[str], sim_time: bool = False) -> list[str]:
     """Arguments for rclpy of a node script: ``--params FILE`` becomes a ROS ``--params-file``.
 
