@@ -69,9 +69,11 @@ class Input:
                   or self.guard.reason(stamp, self.now())
                   or (schedule_reason(stamp, self.grid_ns) if self.grid_ns else None))
         if reason:
-            self.monitor.reject(self.topic, reason)
-            if reason.kind == 'wrong_clock' and not self._told_clock:
-                # Every message of such a publisher is rejected: say why once, loudly.
+            # Every message of a publisher on another clock is rejected: say why once, loudly,
+            # then only count (not a warning a second for the rest of the run).
+            wrong_clock = reason.kind == 'wrong_clock'
+            self.monitor.reject(self.topic, reason, log=not wrong_clock)
+            if wrong_clock and not self._told_clock:
                 self._told_clock = True
                 self.monitor.log_error(f'{self.topic}: messages from '
                                        f'{self.monitor.source(self.topic)} rejected: {reason}')

@@ -166,11 +166,12 @@ class StepMonitor:
         """Log an error of the node (the monitor's logger is the node's)."""
         self._node.get_logger().error(text)
 
-    def reject(self, topic: str, reason: Reason) -> None:
-        """Count a rejected message on ``topic`` by field and kind, and log it."""
+    def reject(self, topic: str, reason: Reason, log: bool = True) -> None:
+        """Count a rejected message on ``topic`` by field and kind; ``log``: warn (1 Hz)."""
         self.rejections.add(topic, reason)
-        self._node.get_logger().warn(f'{topic}: message rejected ({reason})',
-                                     throttle_duration_sec=1.0)
+        if log:
+            self._node.get_logger().warn(f'{topic}: message rejected ({reason})',
+                                         throttle_duration_sec=1.0)
 
     def watch(self, topic: str, limit_s: float, received: Callable[[], float | None]) -> None:
         """Watch an input: stale once ``limit_s`` [s] pass without a valid message.
