@@ -131,6 +131,8 @@ class MpcNode(GraphNode):
             self.pub_path = self.output(Path, topics.PATH, latched=True)
             self.pub_trajectory = self.output(Trajectory, topics.TRAJECTORY, latched=True)
 
+    start_condition_text = 'its reference path'
+
     def start_condition(self) -> bool:
         return self.mpc is not None
 

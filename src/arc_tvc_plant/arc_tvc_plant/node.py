@@ -180,6 +180,8 @@ class PlantNode(GraphNode):
                        deadline(self.inputs.periods[channel]),
                        required=topic in (topics.CAMBER, topics.WHEEL_COMMAND))
 
+    start_condition_text = 'a publisher on control/steering or control/ackermann'
+
     def start_condition(self) -> bool:
         # Steering may come as a SteeringCommand or an AckermannDriveStamped.
         return any(self.count_publishers(self.resolve_topic_name(t))

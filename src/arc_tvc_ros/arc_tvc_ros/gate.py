@@ -19,6 +19,8 @@ from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import QoSPolicyKind
 
+from arc_tvc_ros.topics import WAITING_LINE
+
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
 """rmw's node name of an endpoint whose participant has not told its node names yet."""
 
@@ -101,6 +103,8 @@ class StartGate:
         Called once, from the node's executor.
     condition : callable
         Must hold too (e.g. the MPC has its reference path).
+    condition_text : str, optional
+        What ``condition`` waits for, in the log line of what is missing.
     mismatches : QosMismatches, optional
         The node's peers with an incompatible QoS (its endpoints' QoS events keep it up to
         date).
@@ -108,8 +112,10 @@ class StartGate:
 
     def __init__(self, node: Node, endpoints: list[Endpoint], wait_for: dict[str, tuple[str, ...]],
                  on_ready: Callable[[], None], condition: Callable[[], bool] = lambda: True,
-                 mismatches: QosMismatches | None = None) -> None:
+                 mismatches: QosMismatches | None = None,
+                 condition_text: str = 'the start condition') -> None:
         self._node = node
+        self._condition_text = condition_text
         self._mismatches = mismatches or QosMismatches(node)
         self._endpoints = endpoints
         self._wait_for = {node.resolve_topic_name(t): names for t, names in wait_for.items()}
@@ -135,6 +141,8 @@ class StartGate:
             absent = [n for n in self._wait_for.get(topic, ()) if n not in names]
             if absent:
                 out.append(f'{topic} (waiting for {", ".join(absent)})')
+            elif ep.needs_peer and not peers:
+                out.append(f'{topic} (no publisher)')
             elif (matched + self._mismatches.count.get(topic, 0) < len(peers)
                   or (ep.needs_peer and not matched)):
                 out.append(f'{topic} ({matched} of {len(peers)} peers matched)')
@@ -142,10 +150,11 @@ class StartGate:
 
     def _poll(self) -> None:
         missing = self.missing()
-        if missing or not self._condition():
-            self._node.get_logger().info(
-                f'waiting for: {", ".join(missing) or "the start condition"}',
-                throttle_duration_sec=5.0)
+        if not self._condition():
+            missing.append(self._condition_text)
+        if missing:
+            self._node.get_logger().info(f'{WAITING_LINE} {", ".join(missing)}',
+                                         throttle_duration_sec=5.0)
             return
         self._timer.cancel()
         self.ready = True

@@ -68,6 +68,9 @@ class GraphNode(LifecycleNode):
     def deactivate(self) -> None:
         """Stop running."""
 
+    start_condition_text = 'the start condition'
+    """What :meth:`start_condition` waits for, as the node says it while waiting."""
+
     def start_condition(self) -> bool:
         """Besides its endpoints, what the node needs before it is ready."""
         return True
@@ -117,7 +120,8 @@ class GraphNode(LifecycleNode):
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         self.configure()
         self.gate = StartGate(self, self._endpoints, self._wait_for, self._ready,
-                              self.start_condition, self.qos_mismatches)
+                              self.start_condition, self.qos_mismatches,
+                              self.start_condition_text)
         return SUCCESS
 
     def _ready(self) -> None:

@@ -48,6 +48,9 @@ MODES = ('lockstep', 'realtime')
 
 READY_LINE = 'arc_tvc: ready'
 """Printed on stdout by a node once its start gate is satisfied (graph.py waits on it)."""
+WAITING_LINE = 'waiting for:'
+"""Logged by a node's start gate every 5 s until it is ready, with what is missing (graph.py
+names it when the node is not ready in time)."""
 PROGRESS_LINE = 'arc_tvc: progress'
 """Printed on stdout by the plant with the completed fraction, about every 10 % of a run."""
 DONE_LINE = 'arc_tvc: done'

@@ -36,7 +36,7 @@ from arc_tvc_core.schedule import CAMBER, COMMANDS, STEERING, WHEEL_COMMAND, YAW
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
 from arc_tvc_ros.runtime import dds_env
-from arc_tvc_ros.topics import DONE_LINE, PROGRESS_LINE, READY_LINE
+from arc_tvc_ros.topics import DONE_LINE, PROGRESS_LINE, READY_LINE, WAITING_LINE
 from arc_tvc_sim.core.harness import reference_path, road_friction
 from arc_tvc_sim.core.scenario import Scenario
 
@@ -276,6 +276,8 @@ class _Child:
     log: Path
     done: threading.Event
     failure: str = ''
+    waiting: str = ''
+    """What its start gate last said it was waiting for."""
 
 
 class LifecycleClient:
@@ -402,6 +404,8 @@ class Graph:
                 log.flush()
                 if line.startswith(READY_LINE):
                     child.ready.set()
+                elif WAITING_LINE in line:
+                    child.waiting = line.split(WAITING_LINE, 1)[1].strip()
                 elif line.startswith(DONE_LINE):
                     child.failure = line[len(DONE_LINE):].strip()
                     child.done.set()
@@ -424,7 +428,8 @@ class Graph:
             while not child.ready.wait(0.05):
                 self._alive()
                 if time.monotonic() - start > timeout:
-                    raise GraphError(f'{child.name} not ready within {timeout:g} s',
+                    lacking = f' (waiting for: {child.waiting})' if child.waiting else ''
+                    raise GraphError(f'{child.name} not ready within {timeout:g} s{lacking}',
                                      child.name, self._tail(child.name))
         return time.monotonic() - start
 
