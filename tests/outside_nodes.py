@@ -7,6 +7,7 @@ asks for another, and ``use_sim_time`` where docs/interfaces.md says so. Nothing
 Python packages is imported. Run as a separate process by tests/test_outside_interface.py:
 
     python tests/outside_nodes.py command steering --stamp state --record FILE
+    python tests/outside_nodes.py command steering --bad --record FILE
     python tests/outside_nodes.py listen --record FILE [--durability transient_local]
     python tests/outside_nodes.py trajectory --offset 1.0 --speed 12.5
 
@@ -29,7 +30,9 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Header
 
 from arc_tvc_msgs.msg import (
     CamberCommand,
@@ -88,6 +91,11 @@ def value(channel: str, t: float) -> list[float]:
     return wheel_torque(t)
 
 
+BAD = ('nonfinite', 'out_of_range', 'wrong_frame', None)
+"""What is wrong with the steering message sent before the good one on MPC tick k: BAD[k % 4]
+(docs/sil.md, "Bad input"); on tick 1 a truncated payload is sent besides."""
+
+
 def stamp_ns(stamp: Time) -> int:
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
@@ -118,13 +126,14 @@ class CommandNode(Node):
     ``stamp``: ``state`` stamps the command with the state's stamp, ``now`` with the node's
     clock (``use_sim_time``: /clock), ``wall`` with the node's clock without ``use_sim_time``
     (wall time: the documented mistake); ``silent`` publishes nothing (a node whose publisher
-    exists but that has not sent yet).
+    exists but that has not sent yet). ``bad`` (steering): before each tick's command a bad one
+    of the same stamp (:data:`BAD`), as a buggy controller would send.
     """
 
-    def __init__(self, channel: str, stamp: str, record: Recorder) -> None:
+    def __init__(self, channel: str, stamp: str, record: Recorder, bad: bool = False) -> None:
         super().__init__(f'outside_{channel}', parameter_overrides=[
             Parameter('use_sim_time', value=stamp != 'wall')])
-        self.channel, self.stamp, self.record = channel, stamp, record
+        self.channel, self.stamp, self.record, self.bad = channel, stamp, record, bad
         topic, msg_type, self.period_ns = CHANNELS[channel]
         self.msg_type = msg_type
         self.pub = self.create_publisher(msg_type, topic, DEFAULT_DEPTH)
@@ -154,8 +163,31 @@ class CommandNode(Node):
             msg.delta_mz, msg.fx_demand = values
         else:
             msg.torque = values
+        if self.bad:
+            self.send_bad(msg, t_ns // self.period_ns)
         self.pub.publish(msg)
         self.record.write(state_ns=t_ns, stamp_ns=stamp_ns(msg.header.stamp), value=values)
+
+    def send_bad(self, good: SteeringCommand, k: int) -> None:
+        """The bad messages of MPC tick ``k``, each recorded with what is wrong with it."""
+        if k == 1:
+            payload = serialize_message(good)
+            self.pub.publish(payload[:len(payload) // 2])
+            self.record.write(state_ns=stamp_ns(good.header.stamp), bad='truncated')
+        kind = BAD[k % len(BAD)]
+        if kind is None:
+            return
+        bad = SteeringCommand(header=Header(stamp=good.header.stamp,
+                                            frame_id=good.header.frame_id),
+                              delta_f=good.delta_f)
+        if kind == 'nonfinite':
+            bad.delta_f = float('nan')
+        elif kind == 'out_of_range':
+            bad.delta_f = 1.0   # rad: beyond the 30 deg steer limit
+        else:
+            bad.header.frame_id = 'odom'
+        self.pub.publish(bad)
+        self.record.write(state_ns=stamp_ns(good.header.stamp), bad=kind, value=[bad.delta_f])
 
 
 class ListenNode(Node):
@@ -208,6 +240,7 @@ def main(argv: list[str]) -> None:
     command = sub.add_parser('command')
     command.add_argument('channel', choices=sorted(CHANNELS))
     command.add_argument('--stamp', choices=['state', 'now', 'wall', 'silent'], default='state')
+    command.add_argument('--bad', action='store_true')
     command.add_argument('--record')
     listen = sub.add_parser('listen')
     listen.add_argument('--depth', type=int, default=DEFAULT_DEPTH)
@@ -224,7 +257,7 @@ def main(argv: list[str]) -> None:
     rclpy.init()
     record = Recorder(args.record)
     if args.node == 'command':
-        node = CommandNode(args.channel, args.stamp, record)
+        node = CommandNode(args.channel, args.stamp, record, args.bad)
     elif args.node == 'listen':
         node = ListenNode(args.depth, args.durability, args.clock, record)
     else:

@@ -19,13 +19,13 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections import defaultdict
+from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from outside_nodes import camber, steer, value, wheel_torque, yaw_moment
+from outside_nodes import BAD, camber, steer, value, wheel_torque, yaw_moment
 from procs import stop_process
 from rosbags.highlevel import AnyReader
 
@@ -179,15 +179,24 @@ def ns(stamp) -> int:
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
-def read_bag(bag: Path, *topics: str) -> dict[str, list]:
-    """Messages per topic (without the leading slash), in recorded order, read with rosbags."""
+def read_bag(bag: Path, *topics: str, undecodable: Counter | None = None) -> dict[str, list]:
+    """Messages per topic (without the leading slash), in recorded order, read with rosbags.
+
+    A payload that does not decode (another node's truncated message) is counted per topic in
+    ``undecodable`` and skipped.
+    """
     found = defaultdict(list)
     with AnyReader([bag]) as reader:
         connections = [c for c in reader.connections
                        if not topics or c.topic.lstrip('/') in topics]
         for connection, _, raw in reader.messages(connections=connections):
-            found[connection.topic.lstrip('/')].append(
-                reader.deserialize(raw, connection.msgtype))
+            topic = connection.topic.lstrip('/')
+            try:
+                found[topic].append(reader.deserialize(raw, connection.msgtype))
+            except Exception:   # rosbags raises several types for a short payload
+                if undecodable is None:
+                    raise
+                undecodable[topic] += 1
     return found
 
 
@@ -343,6 +352,53 @@ def test_commands_stamped_on_wall_time_are_refused_loudly(tmp_path, procs, mode)
     assert any('use_sim_time:=true' in s.message for s in plant_diagnostics)
     assert any(kv.key == 'rejected/control/steering/header.stamp:wrong_clock'
                for s in plant_diagnostics for kv in s.values)
+
+
+def test_bad_outside_commands_are_refused_naming_the_field_and_kept_in_the_bag(
+        tmp_path, procs):
+    """README, "What happens when...": NaN, out of limit, wrong frame, a truncated payload.
+
+    Each MPC tick a bad steering message precedes the good one, stamped alike: each is
+    rejected with a line naming the field, never applied, counted per field and kind; the bag
+    keeps every message, bad ones included, and every state.
+    """
+    out, n = tmp_path / 'run', 100
+    sil = run_sil(procs, out, '--scenario', str(scenario(tmp_path, duration=n / 100)),
+                  '--external', 'steering')
+    procs.node('outside', 'command', 'steering', '--bad')
+    assert_completed(sil, out)
+    sent = Counter(r['bad'] for r in records(tmp_path / 'outside.jsonl') if 'bad' in r)
+    ticks = n // 2
+    assert sent == {'truncated': 1, **{kind: sum(BAD[k % len(BAD)] == kind for k in range(ticks))
+                                        for kind in BAD if kind}}
+    undecodable = Counter()
+    bag = read_bag(out / 'bag', undecodable=undecodable)
+    truth = bag['vehicle/truth']
+    assert [ns(m.header.stamp) for m in truth] == [k * TICK_NS for k in range(n)]
+    # Never applied: the plant took each tick's good command, the one sent after the bad.
+    assert [m.delta_cmd for m in truth] == [
+        steer(tick_of(ns(m.header.stamp), MPC_NS)) for m in truth]
+    field = {'nonfinite': 'delta_f', 'out_of_range': 'delta_f', 'wrong_frame': 'header.frame_id'}
+    assert kpis(out)['rejected_inputs'] == {'plant': {
+        f'control/steering.{field[kind]}:{kind}': count
+        for kind, count in sent.items() if kind != 'truncated'}}
+    # Nothing lost: the bag has every message sent and every state; the truncated payload is
+    # kept and skipped by its readers, counted in status.json.
+    assert len(bag['control/steering']) == ticks + sum(
+        c for kind, c in sent.items() if kind != 'truncated')
+    assert undecodable == {'control/steering': 1}
+    assert {t.lstrip('/'): c for t, c in status(out)['undecodable_messages'].items()} == {
+        'control/steering': 1}
+    assert [ns(m.header.stamp) for m in bag['vehicle/state']] == [
+        k * TICK_NS for k in range(n)]
+    assert len(bag['control/wheel_command']) == n and len(bag['control/camber']) == ticks
+    assert status(out)['data_gaps'] == {}
+    # Said in one line each, naming topic and field (throttled: not one a message).
+    log = (out / 'logs' / 'arc_tvc_plant.log').read_text().splitlines()
+    said = [line for line in log if 'control/steering: message rejected' in line]
+    assert said, log
+    for line in said:
+        assert re.search(r'message rejected \((delta_f|header\.frame_id): [^()]+\)$', line), line
 
 
 def test_run_without_the_outside_publisher_fails_naming_the_topic(tmp_path, procs):
