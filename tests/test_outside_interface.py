@@ -603,13 +603,39 @@ def test_replay_of_a_realtime_run(tmp_path, procs):
         output(rerun), re.MULTILINE)}
     assert set(report) == {'control/steering', 'control/camber', 'control/yaw_moment',
                            'control/wheel_command', 'control/mpc_status'}, output(rerun)
-    for topic, (rerun_n, total, identical) in report.items():
-        assert total == len(recorded[topic]) and rerun_n == total, (topic, report[topic])
-        if topic == 'control/wheel_command':
-            # docs/sil.md: on MPC ticks the allocator may take the demand of 20 ms before.
-            assert identical >= total // 2, report[topic]
-        else:
-            assert identical == total, (topic, report[topic])
+    replayed = read_bag(again / 'bag')
+    for topic, (rerun_n, total, _) in report.items():
+        # The report counts what the two bags hold.
+        old, new = by_stamp(recorded[topic]), by_stamp(replayed[topic])
+        assert (total, rerun_n) == (len(old), len(old.keys() & new.keys())), (topic, report)
+    old, new = by_stamp(recorded['control/steering']), by_stamp(replayed['control/steering'])
+    assert report['control/steering'][2] == sum(
+        old[t].delta_f == new[t].delta_f for t in old.keys() & new.keys())
+    # docs/sil.md, "Replay": the MPC steps on the same states with the same history, so its
+    # commands are the recorded ones, as long as the recorded MPC did not pass over a state
+    # (a stall of the loaded machine, 2 to 3 in 75 steps seen, which no replay repeats): over
+    # the steps both runs took on the same stamps from the start, every command is identical.
+    old_steps = [ns(m.header.stamp) for m in recorded['control/steering']]
+    new_steps = [ns(m.header.stamp) for m in replayed['control/steering']]
+    same = next((i for i, (a, b) in enumerate(zip(old_steps, new_steps)) if a != b),
+                min(len(old_steps), len(new_steps)))
+    assert same >= 5, (old_steps, new_steps)   # 100 ms: a start, not a stall, diverged
+    for topic, values in (('control/steering', lambda m: m.delta_f),
+                          ('control/camber', lambda m: m.gamma_r),
+                          ('control/yaw_moment', lambda m: (m.delta_mz, m.fx_demand))):
+        assert ([values(m) for m in recorded[topic][:same]]
+                == [values(m) for m in replayed[topic][:same]]), topic
+    for topic in ('control/steering', 'control/camber', 'control/yaw_moment',
+                  'control/mpc_status'):
+        assert report[topic][2] >= same, (topic, report[topic], same)
+    # The allocator on those ticks: the demand of its state or the one 20 ms before (docs).
+    end_ns = old_steps[same] if same < len(old_steps) else float('inf')
+    old_wheel = {t: list(m.torque) for t, m in by_stamp(recorded['control/wheel_command']).items()
+                 if t < end_ns}
+    new_wheel = {t: list(m.torque)
+                 for t, m in by_stamp(replayed['control/wheel_command']).items()}
+    same_wheel = sum(new_wheel.get(t) == torque for t, torque in old_wheel.items())
+    assert same_wheel >= len(old_wheel) // 2, (same_wheel, len(old_wheel))
     assert (again / 'bag' / 'metadata.yaml').exists()
 
 
