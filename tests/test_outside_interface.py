@@ -156,9 +156,9 @@ def scenario(tmp_path: Path, name: str = 'outside', duration: float = 1.0, **key
     return path
 
 
-def run_sil(procs: Procs, out: Path, *args: str) -> subprocess.Popen:
+def run_sil(procs: Procs, out: Path, *args: str, name: str = 'run_sil') -> subprocess.Popen:
     """``scripts/run_sil --out OUT ARGS`` in the background, as the README starts it (``&``)."""
-    return procs.start('run_sil', str(SCRIPTS / 'run_sil'), '--out', str(out), *args)
+    return procs.start(name, str(SCRIPTS / 'run_sil'), '--out', str(out), *args)
 
 
 def status(out: Path) -> dict:
@@ -432,18 +432,38 @@ def test_ackermann_command_replaces_the_steering(tmp_path, procs):
 
 # 4. Listeners of your own.
 
-def test_listener_started_before_the_run_receives_every_state(tmp_path, procs):
-    """Matched before the first state; it delays nothing and changes nothing (README)."""
+def test_listeners_receive_every_state_of_every_lockstep_run(tmp_path, procs):
+    """README: a listener matched before the first state, delaying and changing nothing.
+
+    Two listeners of ours and examples/listener.py are up before the first of two runs, a third
+    joins 1 s after ``run_sil`` started (README, "What happens when...": 2 s before and 1 s
+    after); each receives every state of each run it was up for, and the runs are equal.
+    """
     listener = procs.node('listener', 'listen', '--depth', '1000')
+    mine = procs.start('example', sys.executable, str(EXAMPLES / 'listener.py'))
     wait_line(listener, 'outside: up')
-    out, n = tmp_path / 'run', 100
-    sil = run_sil(procs, out, '--scenario', str(scenario(tmp_path, duration=n / 100)))
-    assert_completed(sil, out)
-    bag = assert_bag_complete(out, n)
-    stop_process(listener)
-    heard = [r for r in records(tmp_path / 'listener.jsonl') if r['topic'] == 'vehicle/state']
-    assert [r['stamp_ns'] for r in heard] == [ns(s.header.stamp) for s in bag['vehicle/state']]
-    assert [r['x'] for r in heard] == [s.x for s in bag['vehicle/state']]
+    n, bags = 100, []
+    for run in ('first', 'second'):
+        out = tmp_path / run
+        sil = run_sil(procs, out, '--scenario', str(scenario(tmp_path, duration=n / 100)),
+                      name=f'run_sil_{run}')
+        if run == 'first':
+            time.sleep(1.0)
+            late = procs.node('late', 'listen', '--depth', '1000')
+        assert_completed(sil, out)
+        bags.append(assert_bag_complete(out, n))
+    for proc in (listener, late, mine):
+        stop_process(proc)
+    runs = [[(ns(m.header.stamp), m.x, m.y, m.vx) for m in bag['vehicle/state']]
+            for bag in bags]
+    assert runs[0] == runs[1]   # lockstep: the listeners changed nothing
+    for name in ('listener', 'late'):
+        heard = [(r['stamp_ns'], r['x'], r['y'], r['vx'])
+                 for r in records(tmp_path / f'{name}.jsonl') if r['topic'] == 'vehicle/state']
+        assert heard == runs[0] + runs[1], name
+    said = output(mine)
+    assert f'{2 * n} states received' in said, said
+    assert said.count('t = 0 s: x     0.0 m') == 2, said
 
 
 def test_listener_with_incompatible_qos_is_warned_about_and_not_waited_for(tmp_path, procs):
@@ -669,20 +689,6 @@ def test_example_planner_lane_change_with_speed_profile(tmp_path, procs):
     assert states[0].vx == pytest.approx(60.0 / 3.6)
     assert abs(states[-1].vx - 45.0 / 3.6) < 0.1 * (15.0 / 3.6)
     assert kpis(out)['e_y_rms_m'] < 0.1  # against the planner's path
-
-
-def test_example_listener_receives_every_state(tmp_path, procs):
-    """README: ``python examples/listener.py &`` then ``scripts/run_sil``."""
-    listener = example(procs, 'listener')
-    out = tmp_path / 'run'
-    sil = run_sil(procs, out)
-    assert_completed(sil, out)
-    n = len(read_bag(out / 'bag', 'vehicle/state')['vehicle/state'])
-    assert n == round(kpis(out)['duration_s'] * 100)
-    stop_process(listener)
-    said = output(listener)
-    assert f'{n} states received' in said, said
-    assert 't = 0 s: x     0.0 m' in said, said
 
 
 # The node scripts' own usage (their docstrings: ``scripts/run_plant [--params FILE] ...``).
