@@ -9,7 +9,7 @@ Python packages is imported. Run as a separate process by tests/test_outside_int
     python tests/outside_nodes.py command steering --stamp state --record FILE
     python tests/outside_nodes.py command steering --bad --record FILE
     python tests/outside_nodes.py listen --record FILE [--durability transient_local]
-    python tests/outside_nodes.py trajectory --offset 1.0 --speed 12.5
+    python tests/outside_nodes.py path --offset 1.0
 
 Every node writes one JSON line per message it published or received to ``--record`` (flushed,
 so a test can read it while the node runs) and prints ``outside: up <name>`` once its endpoints
@@ -26,6 +26,8 @@ import time
 import rclpy
 from ackermann_msgs.msg import AckermannDriveStamped
 from builtin_interfaces.msg import Time
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -37,8 +39,6 @@ from std_msgs.msg import Header
 from arc_tvc_msgs.msg import (
     CamberCommand,
     SteeringCommand,
-    Trajectory,
-    TrajectoryPoint,
     VehicleState,
     WheelCommand,
     YawMomentDemand,
@@ -211,27 +211,25 @@ class ListenNode(Node):
         self.record.write(topic='/clock', stamp_ns=stamp_ns(c.clock), wall=time.time())
 
 
-def straight_trajectory(offset: float, speed: float) -> Trajectory:
-    """Points every 0.5 m from x = -50 to 600 m on the line y = ``offset``, all at ``speed``."""
-    msg = Trajectory()
-    msg.header.frame_id = 'map'
-    for i in range(1301):
-        point = TrajectoryPoint(longitudinal_velocity_mps=speed)
-        point.pose.position.x = -50.0 + 0.5 * i
-        point.pose.position.y = offset
-        point.pose.orientation.w = 1.0
-        msg.points.append(point)
-    return msg
+class PathNode(Node):
+    """Publishes the line y = ``offset`` as a ``nav_msgs/Path`` at 2 Hz.
 
+    Poses every 0.5 m from x = -50 to 600 m in ``map``. Default QoS (volatile, keep last 10),
+    as a planner that replans periodically does: the MPC takes the first message after it
+    matched.
+    """
 
-class TrajectoryNode(Node):
-    """Publishes one latched trajectory, as a planner does (examples/planner.py)."""
-
-    def __init__(self, offset: float, speed: float) -> None:
-        super().__init__('outside_planner')
-        self.pub = self.create_publisher(Trajectory, 'planning/trajectory',
-                                         qos(1, 'transient_local'))
-        self.pub.publish(straight_trajectory(offset, speed))
+    def __init__(self, offset: float) -> None:
+        super().__init__('outside_path')
+        self.msg = Path(header=Header(frame_id='map'))
+        for i in range(1301):
+            pose = PoseStamped(header=self.msg.header)
+            pose.pose.position.x = -50.0 + 0.5 * i
+            pose.pose.position.y = offset
+            pose.pose.orientation.w = 1.0
+            self.msg.poses.append(pose)
+        self.pub = self.create_publisher(Path, 'planning/path', DEFAULT_DEPTH)
+        self.create_timer(0.5, lambda: self.pub.publish(self.msg))
 
 
 def main(argv: list[str]) -> None:
@@ -248,10 +246,9 @@ def main(argv: list[str]) -> None:
                         default='volatile')
     listen.add_argument('--clock', action='store_true')
     listen.add_argument('--record')
-    trajectory = sub.add_parser('trajectory')
-    trajectory.add_argument('--offset', type=float, required=True)
-    trajectory.add_argument('--speed', type=float, required=True)
-    trajectory.add_argument('--record', help='unused: a planner receives nothing')
+    path = sub.add_parser('path')
+    path.add_argument('--offset', type=float, required=True)
+    path.add_argument('--record', help='unused: a planner receives nothing')
     args = parser.parse_args(argv)
 
     rclpy.init()
@@ -261,7 +258,7 @@ def main(argv: list[str]) -> None:
     elif args.node == 'listen':
         node = ListenNode(args.depth, args.durability, args.clock, record)
     else:
-        node = TrajectoryNode(args.offset, args.speed)
+        node = PathNode(args.offset)
     print(f'outside: up {node.get_name()}', flush=True)
     try:
         rclpy.spin(node)

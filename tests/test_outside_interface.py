@@ -559,25 +559,30 @@ def test_hand_started_nodes_in_another_order(tmp_path, procs):
     assert_held_then_run(records(tmp_path / 'listener.jsonl'), duration)
 
 
-# 6. An outside path with a speed profile.
+# 6. An outside path, with a speed profile or without.
 
-def test_mpc_follows_an_outside_trajectory_and_its_speed_profile(tmp_path, procs):
-    """``--path topic``: the car converges to the trajectory's line and toward its speed."""
-    offset, v_ref, duration = 1.0, 12.5, 4.0
+def test_mpc_follows_a_default_qos_path_of_an_outside_planner(tmp_path, procs):
+    """``--path topic``: ``nav_msgs/Path`` from a volatile keep-last-10 publisher at 2 Hz.
+
+    The car converges to the path's line at the scenario's speed (a Path has no speeds); a
+    trajectory with a speed profile: ``test_example_planner_lane_change_with_speed_profile``.
+    """
+    offset, duration = 1.0, 4.0
     out = tmp_path / 'run'
     sil = run_sil(procs, out, '--scenario',
                   str(scenario(tmp_path, duration=duration, mu=0.85, kpi_window_x=[35.0, 50.0])),
                   '--path', 'topic')
-    procs.node('planner', 'trajectory', '--offset', str(offset), '--speed', str(v_ref))
+    procs.node('planner', 'path', '--offset', str(offset))
     assert_completed(sil, out)
     states = read_bag(out / 'bag', 'vehicle/state')['vehicle/state']
     last = [s for s in states if ns(s.header.stamp) >= (duration - 1.0) * 1e9]
-    assert max(abs(s.y - offset) for s in last) < 0.02
-    # From 60 km/h to within a sixth of the step of the profile's 45 km/h, still closing in.
-    assert all(abs(s.vx - v_ref) < (SPEED - v_ref) / 6 for s in last)
-    # The KPIs are computed against the outside path (README), not the scenario's DLC.
-    assert kpis(out)['e_y_rms_m'] < 0.02
-
+    # Started 1 m off the line: within 5 cm of it after 3 s (0.017 m measured), the speed held
+    # within 2 % (0.8 % measured: the MPC's speed loop, which the path leaves alone).
+    assert max(abs(s.y - offset) for s in last) < 0.05
+    assert all(abs(s.vx - SPEED) < 0.02 * SPEED for s in last)
+    # The KPIs are computed against the outside path (README), not the scenario's DLC, whose
+    # centre line is 1 m away in the KPI window (0.026 m measured).
+    assert kpis(out)['e_y_rms_m'] < 0.05
 
 # 7. Replay of a realtime run.
 
