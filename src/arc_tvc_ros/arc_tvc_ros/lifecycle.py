@@ -70,6 +70,9 @@ class GraphNode(LifecycleNode):
     def deactivate(self) -> None:
         """Stop running."""
 
+    start_condition_text = 'the start condition'
+    """What :meth:`start_condition` waits for, as the node says it while waiting."""
+
     def start_condition(self) -> bool:
         """Besides its endpoints, what the node needs before it is ready."""
         return True
@@ -152,7 +155,8 @@ class GraphNode(LifecycleNode):
             self.get_logger().error(f'configure failed:\n{traceback.format_exc()}')
             return TransitionCallbackReturn.FAILURE
         self.gate = StartGate(self, self._endpoints, self._wait_for, self._ready,
-                              self.start_condition, self.qos_mismatches)
+                              self.start_condition, self.qos_mismatches,
+                              self.start_condition_text)
         return SUCCESS
 
     def _ready(self) -> None:
