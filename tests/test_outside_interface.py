@@ -601,17 +601,17 @@ def test_replay_of_a_realtime_run(tmp_path, procs):
 
     listener = procs.node('listener', 'listen', '--depth', '1000', '--clock')
     wait_line(listener, 'outside: up')
-    replay = procs.start('replay', str(SCRIPTS / 'replay'), str(out / 'bag'))
+    # Named in wait_for (as for ros2 bag play one would wait with --delay): the replay starts
+    # once the listener is matched, so it gets every recorded state and /clock, in order,
+    # with the recorded values. Unnamed, it missed the first 0.11-0.76 s in 2 of 2 runs.
+    replay = procs.start('replay', str(SCRIPTS / 'replay'), str(out / 'bag'), '--ros-args',
+                         '-p', "wait_for:=['vehicle/state=outside_listener',"
+                         "'/clock=outside_listener']")
     assert wait_exit(replay, 120.0) == 0, output(replay)
     stop_process(listener)
     heard = records(tmp_path / 'listener.jsonl')
     states = [r for r in heard if r['topic'] == 'vehicle/state']
-    # The replay's start does not wait for a listener it has not discovered yet: one up before
-    # it missed the first 0.11 s and 0.76 s of the states in 2 of 2 runs on a loaded machine
-    # (a defect of the start, not of the replay). From its first message on, it gets every
-    # recorded state and /clock, in order, with the recorded values.
-    assert states, 'the listener received nothing'
-    replayed = recorded['vehicle/state'][-len(states):]
+    replayed = recorded['vehicle/state']
     assert [r['stamp_ns'] for r in states] == [ns(s.header.stamp) for s in replayed], (
         f'missed {len(recorded["vehicle/state"]) - len(states)} states')
     assert [r['x'] for r in states] == [s.x for s in replayed]
