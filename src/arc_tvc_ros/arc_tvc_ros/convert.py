@@ -1,9 +1,9 @@
 """The only conversions between messages and the core types (nodes, recorder, bag reader, replay).
 
-Every function takes or returns the core types of ``arc_tvc_core`` and the controllers' result
-types; the messages' fields carry the same names (docs/interfaces.md). The readers accept any
-object with the message's attributes, so a message decoded from a bag (rosbags) converts like
-one received from DDS.
+Every function takes or returns the core types of ``arc_tvc_core``, the controllers' result
+types and the scene's entities (``arc_tvc_sim.core.scene``); the messages' fields carry the
+same names (docs/interfaces.md). The readers accept any object with the message's attributes,
+so a message decoded from a bag (rosbags) converts like one received from DDS.
 """
 
 from __future__ import annotations
@@ -13,10 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import PoseStamped, TransformStamped
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped
 from nav_msgs.msg import Odometry, Path
-from std_msgs.msg import Header
+from std_msgs.msg import ColorRGBA, Header
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker, MarkerArray
 
 from arc_tvc_core.measurement import Measurement, PlantTruth
 from arc_tvc_core.path import ReferencePath
@@ -308,3 +309,48 @@ def lower_level(wheel, compute_time: float) -> LowerLevel:
                       stability_index=wheel.stability_index, mz_achieved=wheel.mz_achieved,
                       saturated=np.array(wheel.saturated, dtype=bool), fallback=wheel.fallback,
                       equality_relaxed=wheel.equality_relaxed, solve_time=compute_time)
+
+
+# --- the scene (rviz) -------------------------------------------------------------------------
+
+MARKER_TYPES = {'box': Marker.CUBE, 'cylinder': Marker.CYLINDER, 'cone': Marker.CYLINDER}
+"""Marker type of each scene shape: rviz has no cone, a cone is drawn as its cylinder."""
+
+
+def _color(rgba) -> ColorRGBA:
+    r, g, b, a = (float(c) for c in rgba)
+    return ColorRGBA(r=r, g=g, b=b, a=a)
+
+
+def marker_array(entities) -> MarkerArray:
+    """``visualization_msgs/MarkerArray`` of scene entities (``arc_tvc_sim.core.scene.Entity``).
+
+    One marker per primitive, in ``map``, namespace the entity's id, ids counted in the entity's
+    order (solids, then lines), so that each new entity replaces the markers of the last one.
+    """
+    out = MarkerArray()
+    for entity in entities:
+        head = header(entity.stamp_ns, STATE_FRAME)
+        k = 0
+        for solids in entity.solids:
+            kind, color = MARKER_TYPES[solids.shape], _color(solids.color)
+            for p, q, s in zip(solids.position.tolist(), solids.orientation.tolist(),
+                               solids.size.tolist()):
+                marker = Marker(header=head, ns=entity.id, id=k, type=kind, action=Marker.ADD,
+                                color=color)
+                pose = marker.pose
+                pose.position.x, pose.position.y, pose.position.z = p
+                o = pose.orientation
+                o.x, o.y, o.z, o.w = q
+                marker.scale.x, marker.scale.y, marker.scale.z = s
+                out.markers.append(marker)
+                k += 1
+        for line in entity.lines:
+            marker = Marker(header=head, ns=entity.id, id=k, type=Marker.LINE_STRIP,
+                            action=Marker.ADD, color=_color(line.color))
+            marker.pose.orientation.w = 1.0
+            marker.scale.x = float(line.width)
+            marker.points = [Point(x=x, y=y, z=z) for x, y, z in line.points.tolist()]
+            out.markers.append(marker)
+            k += 1
+    return out

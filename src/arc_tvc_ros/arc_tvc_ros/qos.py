@@ -37,3 +37,18 @@ def diagnostics_qos() -> QoSProfile:
 
 def path_qos() -> QoSProfile:
     return reliable(1, latched=True)
+
+
+def viewer_qos(depth: int = 100) -> QoSProfile:
+    """A viewer's reader: best effort, so no writer ever waits for it or resends to it.
+
+    A viewer that falls behind loses samples; the graph does not notice (docs/live.md).
+    """
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.BEST_EFFORT,
+                      durability=DurabilityPolicy.VOLATILE)
+
+
+def markers_qos() -> QoSProfile:
+    """The live view's ``viz/scene``: rviz's default (reliable, volatile, keep last 10)."""
+    return reliable(10)

@@ -40,6 +40,16 @@ TYPES: dict[str, str] = {
 }
 """Every topic of the graph (the recorder writes them all) -> its message type."""
 
+VIZ_SCENE = 'viz/scene'
+VIZ_COURSE = 'viz/course'
+
+VIEWER_TYPES: dict[str, str] = {
+    VIZ_SCENE: 'visualization_msgs/msg/MarkerArray',
+    VIZ_COURSE: 'visualization_msgs/msg/MarkerArray',
+}
+"""The live view's topics for rviz (``arc_tvc_sim.live``) -> their message type. Not recorded:
+they are drawn from the recorded topics, and ``scripts/scene`` draws the same from a bag."""
+
 CHANNELS = {'steering': STEERING, 'camber': CAMBER, 'yaw_moment': YAW_MOMENT,
             'wheel_command': WHEEL_COMMAND}
 """The schedule's command channels (arc_tvc_core.schedule) -> their topics."""
@@ -53,6 +63,8 @@ PROGRESS_LINE = 'arc_tvc: progress'
 DONE_LINE = 'arc_tvc: done'
 """Printed on stdout by the plant (or replay) when the run is over (or failed: then the
 reason follows on the same line)."""
+LIVE_LINE = 'arc_tvc: live'
+"""Printed on stdout by the live view with its WebSocket address once it serves."""
 
 
 def absolute(topic: str, namespace: str = '/') -> str:
