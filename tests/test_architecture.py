@@ -21,7 +21,8 @@ PACKAGES = ('arc_tvc_core', 'arc_tvc_ros', 'arc_tvc_plant', 'arc_tvc_mpc', 'arc_
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'numba': 'python3-numba', 'osqp': 'python3-osqp', 'daqp': 'python3-daqp',
           'matplotlib': 'python3-matplotlib', 'rosbags': 'python3-rosbags',
-          'mcap': 'python3-mcap', 'clarabel': 'python3-clarabel'}
+          'mcap': 'python3-mcap', 'clarabel': 'python3-clarabel',
+          'foxglove': 'python3-foxglove-sdk-pip'}
 """Third-party Python modules -> their rosdep keys (ROS packages keep their own names)."""
 
 LOADED_BY_NAME = {'arc_tvc_sim': {'arc_tvc_msgs', 'nav_msgs', 'diagnostic_msgs'}}

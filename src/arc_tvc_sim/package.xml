@@ -3,7 +3,7 @@
 <package format="3">
   <name>arc_tvc_sim</name>
   <version>0.1.0</version>
-  <description>Scenarios, in-process closed-loop harness, KPIs, reports, MCAP recorder and replay of the arc-tvc SIL stack.</description>
+  <description>Scenarios, in-process closed-loop harness, KPIs, reports, MCAP recorder, replay and live view of the arc-tvc SIL stack.</description>
   <maintainer email="dev@arc-tvc.invalid">arc-tvc developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -19,6 +19,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>lifecycle_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
@@ -26,6 +27,7 @@
   <exec_depend>python3-rosbags</exec_depend>
   <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-clarabel</exec_depend>
+  <exec_depend>python3-foxglove-sdk-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -42,7 +42,7 @@ from arc_tvc_sim.core.scenario import Scenario
 
 NODES = {'arc_tvc_recorder': 'arc_tvc_sim.recorder', 'arc_tvc_mpc': 'arc_tvc_mpc.node',
          'arc_tvc_allocator': 'arc_tvc_allocator.node', 'arc_tvc_plant': 'arc_tvc_plant.node',
-         'arc_tvc_replay': 'arc_tvc_sim.replay'}
+         'arc_tvc_replay': 'arc_tvc_sim.replay', 'arc_tvc_live': 'arc_tvc_sim.live'}
 """Node name -> module run with ``python -m``, in start order."""
 DRIVERS = ('arc_tvc_plant', 'arc_tvc_replay')
 """The node that paces a run (activated last; its end ends the run)."""
@@ -55,6 +55,7 @@ PUBLISHES = {
     'arc_tvc_mpc': (tp.STEERING, tp.CAMBER, tp.YAW_MOMENT, tp.MPC_STATUS) + _MONITORED,
     'arc_tvc_allocator': (tp.WHEEL_COMMAND,) + _MONITORED,
     'arc_tvc_recorder': (),
+    'arc_tvc_live': (tp.VIZ_SCENE, tp.VIZ_COURSE),
 }
 """What each node of the graph publishes (the latched reference path aside: late readers get
 it anyway)."""
@@ -64,6 +65,7 @@ SUBSCRIBES = {
     'arc_tvc_mpc': (tp.CLOCK, tp.STATE),
     'arc_tvc_allocator': (tp.CLOCK, tp.STATE, tp.YAW_MOMENT),
     'arc_tvc_recorder': tuple(tp.TYPES),
+    'arc_tvc_live': (),   # it hears every topic, best effort, and no node waits for it
 }
 """What each node of the graph subscribes to (``/clock``: the nodes on simulation time)."""
 

@@ -33,6 +33,7 @@ from arc_tvc_sim.core.kpis import compute_kpis, merge_recorded
 from arc_tvc_sim.core.report import write_json
 from arc_tvc_sim.core.scenario import Scenario, load_scenario
 from arc_tvc_sim.graph import Graph, GraphError, node_parameters, run_graph
+from arc_tvc_sim.live import live_parameters
 
 STATUS_FILE = 'status.json'
 """``run_sil`` marks its run directory: ``{"status": running | completed | failed |
@@ -147,8 +148,11 @@ def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None,
 def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: bool = True,
             timeout: float = 10.0, show: Callable[[str], None] = print,
             env: dict[str, str] | None = None, external: tuple[str, ...] = (),
-            path_topic: bool = False, ready_timeout: float = 60.0) -> dict:
+            path_topic: bool = False, ready_timeout: float = 60.0,
+            live: int | None = None) -> dict:
     """Run the graph once; return timings (and the KPIs when recording).
+
+    With ``live`` (a port) the live view runs beside the graph (:mod:`arc_tvc_sim.live`).
 
     ``external`` command channels (:data:`arc_tvc_sim.graph.EXTERNAL`) come from outside
     publishers, and with ``path_topic`` the MPC follows an outside planner's path (its KPIs
@@ -169,6 +173,8 @@ def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: b
     bag = out_dir / 'bag' if record else None
     params = node_parameters(scenario, config, mode, bag, timeout, external=external,
                              path_topic=path_topic)
+    if live is not None:
+        params.update(live_parameters(scenario, mode, live))
     # The recorder stores the scenario as given (a name or a file path).
     if record:
         params['arc_tvc_recorder']['ros__parameters']['scenario'] = scenario_name

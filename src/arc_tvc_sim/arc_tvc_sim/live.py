@@ -1,0 +1,216 @@
+"""The live view: a Foxglove WebSocket server on the graph's topics and its scene, rviz markers.
+
+A node beside the graph (docs/live.md). It listens to every topic of the graph
+(:data:`arc_tvc_ros.topics.TYPES`) with best-effort readers, relays each message as received
+(raw CDR, ``ros2msg`` schemas: what the recorder writes) on a Foxglove WebSocket server, and
+draws the scene (:class:`arc_tvc_sim.scene.SceneFeed`) on the scene channels
+(:data:`arc_tvc_sim.scene.CHANNELS`) and as rviz markers on ``viz/scene`` and ``viz/course``.
+Every message is logged at its stamp and the server's time is ``/clock``, so a client sees the
+run on simulation time, in lockstep and in realtime alike.
+
+It never holds the graph up: no node waits for it at start-up (it is in no one's
+``wait_for``), no writer waits for its best-effort readers or resends to them, and the server
+keeps at most ``backlog`` messages per client, dropping a slow client's oldest (a stalled client
+loses data, the node does not block). It runs at a lower priority (``nice``) than the graph's
+nodes, and converts and draws only what a client or an rviz display subscribes to.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import threading
+from dataclasses import dataclass
+
+import foxglove
+from rclpy.clock import Clock, ClockType
+from rclpy.serialization import deserialize_message
+from visualization_msgs.msg import MarkerArray
+
+from arc_tvc_core.config import ConfigError, require
+from arc_tvc_core.vehicle import load_vehicle
+from arc_tvc_ros import topics as tp
+from arc_tvc_ros.convert import marker_array
+from arc_tvc_ros.lifecycle import GraphNode
+from arc_tvc_ros.params import NodeParams
+from arc_tvc_ros.params import describe as d
+from arc_tvc_ros.qos import markers_qos, path_qos, viewer_qos
+from arc_tvc_ros.runtime import run_node
+from arc_tvc_sim.core.scenario import Scenario
+from arc_tvc_sim.core.scene import course_cones
+from arc_tvc_sim.recorder import LATCHED, message_definitions, msg_class, stamp_of
+from arc_tvc_sim.scene import (
+    CAR,
+    CHANNELS,
+    COURSE,
+    PREDICTION,
+    SCENE_HZ,
+    SceneChannels,
+    SceneFeed,
+)
+
+NAME = 'arc_tvc_live'
+HOST = '127.0.0.1'
+DEFAULT_PORT = 8765
+COURSES = ('iso3888', 'none')
+
+
+@dataclass(frozen=True)
+class LiveParams(NodeParams):
+    """ROS parameters of the live view."""
+
+    port: int = d('WebSocket port on 127.0.0.1 (0: a free one, printed with the address)',
+                  DEFAULT_PORT)
+    course: str = d("the course drawn: 'iso3888' (the ISO 3888-1 cones of the DLC) or 'none'",
+                    'iso3888')
+    scene_hz: float = d('rate of the car in the scene and the markers [Hz of simulated time]',
+                        SCENE_HZ)
+    backlog: int = d('messages the server keeps per client; a client that falls behind loses '
+                     'the oldest', 1024)
+    markers: bool = d('publish the scene as rviz markers on viz/scene and viz/course', True)
+    nice: int = d('niceness added to the process (0-19): on a busy machine the graph runs '
+                  'first', 10)
+
+    def validate(self) -> None:
+        super().validate()
+        require(0 <= self.port <= 65535, 'port', 'must be in [0, 65535]')
+        require(self.course in COURSES, 'course',
+                f'expected one of {list(COURSES)}, got {self.course!r}')
+        require(0.0 < self.scene_hz <= 1000.0, 'scene_hz', 'must be in (0, 1000] Hz')
+        require(self.backlog >= 1, 'backlog', 'must be >= 1')
+        require(0 <= self.nice <= 19, 'nice', 'must be in [0, 19]')
+
+
+def port_in_use(port: int, host: str = HOST) -> str:
+    """'' if a server can listen on ``host:port``, else why not (one line naming the port)."""
+    if port == 0:
+        return ''
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        try:
+            sock.bind((host, port))
+        except OSError as exc:
+            return f'port {port} on {host} is not free ({exc.strerror})'
+    return ''
+
+
+class _Listener(foxglove.ServerListener):
+    """Server callbacks (called on the server's threads: they only set a flag)."""
+
+    def __init__(self, resend: threading.Event) -> None:
+        self._resend = resend
+
+    def on_subscribe(self, client, channel) -> None:
+        if channel.topic == CHANNELS[COURSE]:
+            self._resend.set()
+
+
+class LiveNode(GraphNode):
+    def __init__(self) -> None:
+        super().__init__(NAME, LiveParams)
+        p = self.p
+        if p.nice:
+            os.nice(p.nice)
+        self.feed = SceneFeed(load_vehicle(),
+                              course_cones() if p.course == 'iso3888' else None, p.scene_hz)
+        self.fox = foxglove.Context()
+        defs = message_definitions(list(tp.TYPES.values()))
+        self.classes = {t: msg_class(n) for t, n in tp.TYPES.items()}
+        self.raw = {t: foxglove.Channel(
+            self.resolve_topic_name(t), message_encoding='cdr', context=self.fox,
+            schema=foxglove.Schema(name=n, encoding='ros2msg', data=defs[n].encode()))
+            for t, n in tp.TYPES.items()}
+        self.scene = SceneChannels(self.fox)
+        self._resend = threading.Event()
+        self._latest: dict[str, bytes] = {}
+        self.clock_ns = 0
+        try:
+            self.server = foxglove.start_server(
+                name='arc_tvc', host=HOST, port=p.port, context=self.fox,
+                capabilities=[foxglove.Capability.Time], message_backlog_size=p.backlog,
+                server_listener=_Listener(self._resend))
+        except RuntimeError as exc:
+            raise ConfigError(f'parameters of node {self.get_fully_qualified_name()}', 'port',
+                              f'{p.port} on {HOST}: {exc}') from exc
+        self.pub_scene = self.pub_course = None
+        print(f'{tp.LIVE_LINE} ws://{HOST}:{self.server.port}', flush=True)
+
+    def configure(self) -> None:
+        for topic in tp.TYPES:
+            # The latched path: a reliable, transient-local reader gets what was published
+            # before it joined; a best-effort one hears volatile planners too.
+            qos_list = [viewer_qos()] + ([path_qos()] if topic in LATCHED else [])
+            for qos in qos_list:
+                self.create_subscription(self.classes[topic], topic,
+                                         lambda raw, t=topic: self._on_raw(t, raw), qos,
+                                         raw=True)
+        if self.p.markers:
+            self.pub_scene = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_SCENE,
+                                                             markers_qos())
+            self.pub_course = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_COURSE,
+                                                              path_qos())
+        self.create_timer(0.1, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def activate(self) -> None:
+        if self.pub_course is not None:
+            self.pub_course.publish(marker_array([self.feed.course]))
+
+    def _markers_wanted(self) -> bool:
+        return self.pub_scene is not None and self.pub_scene.get_subscription_count() > 0
+
+    def _on_raw(self, topic: str, raw: bytes) -> None:
+        if topic in LATCHED:
+            if self._latest.get(topic) == raw:
+                return      # the other reader had it already
+            self._latest[topic] = raw
+        t = stamp_of(raw, topic == tp.TF)
+        if topic == tp.CLOCK:
+            self.clock_ns = t
+            self.server.broadcast_time(t)
+        channel = self.raw[topic]
+        if channel.has_sinks():
+            channel.log(raw, log_time=t)
+        wanted = tuple(k for k in self.feed.outputs(topic, t)
+                       if k == COURSE or self.scene.has_sinks(k)
+                       or (k in (CAR, PREDICTION) and self._markers_wanted()))
+        if not wanted:
+            return
+        try:
+            msg = deserialize_message(raw, self.classes[topic])
+        except Exception:   # noqa: BLE001  (a foreign, undecodable payload: relayed, not drawn)
+            return
+        for key, payload in self.feed.step(topic, msg, wanted):
+            if self.scene.has_sinks(key):
+                self.scene.log(key, payload, t)
+            if key in (CAR, PREDICTION) and self._markers_wanted():
+                self.pub_scene.publish(marker_array([payload]))
+            elif key == COURSE and self.pub_course is not None:
+                self.pub_course.publish(marker_array([payload]))
+
+    def _poll(self) -> None:
+        if self._resend.is_set():   # a client subscribed to the course: it is sent once
+            self._resend.clear()
+            self.scene.log(COURSE, self.feed.course, max(self.clock_ns,
+                                                         self.feed.course.stamp_ns))
+
+    def destroy_node(self) -> None:
+        self.server.stop()
+        super().destroy_node()
+
+
+def live_parameters(scenario: Scenario, mode: str, port: int = DEFAULT_PORT) -> dict[str, dict]:
+    """The live view's entry of a graph's parameters (``arc_tvc_sim.graph.Graph`` starts it).
+
+    Its course is the scenario's (the cones on the DLC only); no node of the graph waits for
+    it, and it waits for none.
+    """
+    return {NAME: {'ros__parameters': {
+        'mode': mode, 'autostart': False, 'wait_for': [], 'port': port,
+        'course': 'iso3888' if scenario.path.type == 'dlc' else 'none'}}}
+
+
+def main(args: list[str] | None = None) -> None:
+    run_node(NAME, LiveNode, args)
+
+
+if __name__ == '__main__':
+    main()
