@@ -90,56 +90,56 @@ class LiveClient:
                                       max_queue=4 if self.stall else 4096,
                                       open_timeout=10) as ws:
             by_sub: dict[int, str] = {}
-            deadline = time.monotonic() + 2.0
-            # The server advertises its channels right after serverInfo, maybe in several
-            # messages: subscribe to every wanted one heard within the first 2 s.
-            while time.monotonic() < deadline:
-                try:
-                    frame = await asyncio.wait_for(ws.recv(), 0.2)
-                except asyncio.TimeoutError:
-                    if self.channels:
-                        break
-                    continue
-                if isinstance(frame, bytes):
-                    continue
-                msg = json.loads(frame)
-                if msg.get('op') == 'serverInfo':
-                    self.server_info = msg
-                elif msg.get('op') == 'advertise':
-                    subs = []
-                    for channel in msg['channels']:
-                        if self.wanted(channel['topic']):
-                            self.channels[channel['topic']] = channel
-                            sub = len(by_sub) + 1
-                            by_sub[sub] = channel['topic']
-                            subs.append({'id': sub, 'channelId': channel['id']})
-                    if subs:
-                        await ws.send(json.dumps({'op': 'subscribe', 'subscriptions': subs}))
-            self.subscribed.set()
-            if self.stall:
-                while not self._stop.is_set():
-                    await asyncio.sleep(0.05)
-                return
+            advertised = None   # when the last advertisement came
             while not self._stop.is_set():
                 try:
                     frame = await asyncio.wait_for(ws.recv(), 0.1)
                 except asyncio.TimeoutError:
-                    continue
+                    frame = None
                 except websockets.ConnectionClosed:
                     return
-                if not isinstance(frame, bytes):
-                    continue
-                if frame[0] == MESSAGE_DATA:
-                    sub, log_time = struct.unpack_from('<IQ', frame, 1)
-                    topic = by_sub.get(sub)
-                    if topic is None:
-                        continue
-                    self.counts[topic] += 1
-                    self.bytes += len(frame)
-                    if self.keep:
-                        self.messages[topic].append((log_time, frame[13:]))
-                elif frame[0] == TIME:
-                    self.times.append(struct.unpack_from('<Q', frame, 1)[0])
+                if isinstance(frame, str):
+                    msg = json.loads(frame)
+                    if msg.get('op') == 'serverInfo':
+                        self.server_info = msg
+                    elif msg.get('op') == 'advertise':
+                        await self._subscribe(ws, msg['channels'], by_sub)
+                        advertised = time.monotonic()
+                elif frame is not None:
+                    self._take(frame, by_sub)
+                # The server advertises its channels right after serverInfo, maybe in several
+                # messages: subscribed once none came for 0.2 s.
+                if (not self.subscribed.is_set() and advertised is not None
+                        and time.monotonic() - advertised > 0.2):
+                    self.subscribed.set()
+                    if self.stall:
+                        while not self._stop.is_set():
+                            await asyncio.sleep(0.05)
+                        return
+
+    async def _subscribe(self, ws, channels: list[dict], by_sub: dict[int, str]) -> None:
+        subs = []
+        for channel in channels:
+            if self.wanted(channel['topic']):
+                self.channels[channel['topic']] = channel
+                sub = len(by_sub) + 1
+                by_sub[sub] = channel['topic']
+                subs.append({'id': sub, 'channelId': channel['id']})
+        if subs:
+            await ws.send(json.dumps({'op': 'subscribe', 'subscriptions': subs}))
+
+    def _take(self, frame: bytes, by_sub: dict[int, str]) -> None:
+        if frame[0] == MESSAGE_DATA:
+            sub, log_time = struct.unpack_from('<IQ', frame, 1)
+            topic = by_sub.get(sub)
+            if topic is None:
+                return
+            self.counts[topic] += 1
+            self.bytes += len(frame)
+            if self.keep:
+                self.messages[topic].append((log_time, frame[13:]))
+        elif frame[0] == TIME:
+            self.times.append(struct.unpack_from('<Q', frame, 1)[0])
 
     def decoder(self, topic: str):
         """A function payload -> decoded message of ``topic``'s advertised channel."""
@@ -150,7 +150,7 @@ def channel_decoder(channel: dict):
     """Payload -> message, from a channel's advertisement (``schema`` as the server sent it)."""
     encoding, name = channel['encoding'], channel['schemaName']
     if encoding == 'cdr':
-        schema = SimpleNamespace(name=name, encoding=channel['schemaEncoding'],
+        schema = SimpleNamespace(id=channel['id'], name=name, encoding=channel['schemaEncoding'],
                                  data=channel['schema'].encode())
         return DecoderFactory().decoder_for('cdr', schema)
     if encoding == 'protobuf':

@@ -204,7 +204,7 @@ def live_parameters(scenario: Scenario, mode: str, port: int = DEFAULT_PORT) -> 
     it, and it waits for none.
     """
     return {NAME: {'ros__parameters': {
-        'mode': mode, 'autostart': False, 'wait_for': [], 'port': port,
+        'mode': mode, 'autostart': False, 'port': port,
         'course': 'iso3888' if scenario.path.type == 'dlc' else 'none'}}}
 
 

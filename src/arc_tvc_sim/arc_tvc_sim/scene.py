@@ -45,7 +45,7 @@ from arc_tvc_ros import topics as tp
 from arc_tvc_ros.topics import absolute
 from arc_tvc_sim.bag import read_messages, read_metadata
 from arc_tvc_sim.core import scene
-from arc_tvc_sim.core.scenario import load_scenario
+from arc_tvc_sim.core.scenario import Scenario, load_scenario
 
 SCENE_HZ = 50.0
 """Default rate of the car's scene [Hz of simulated time]: the MPC's, whose prediction it shows."""
@@ -257,18 +257,18 @@ def scene_file(bag_dir: Path) -> Path:
 
 
 def write_scene(bag_dir: Path, out: Path, scene_hz: float = SCENE_HZ,
-                overwrite: bool = False) -> dict:
+                overwrite: bool = False, scenario: Scenario | None = None) -> dict:
     """Write the scene of a recorded run into the MCAP file ``out``.
 
     The bag's messages go through one :class:`SceneFeed` in log-time order, and each output is
     logged at the log time of its message, so that the file plays beside the bag (Foxglove
-    opens both at once and merges them). The course's cones are the scenario's (the bag's
-    metadata names it). Returns the message count per channel, ``undecodable`` and ``skipped``
-    per topic.
+    opens both at once and merges them). The course's cones are those of ``scenario`` (default:
+    the one the bag's metadata names). Returns the message count per channel, ``undecodable``
+    and ``skipped`` per topic.
     """
     bag_dir, out = Path(bag_dir), Path(out)
     meta = read_metadata(bag_dir).get('custom_data') or {}
-    scenario = load_scenario(meta['scenario'])
+    scenario = scenario or load_scenario(meta['scenario'])
     feed = SceneFeed(load_vehicle(), course_of(scenario.path.type), scene_hz)
     context = foxglove.Context()
     counts: Counter = Counter()
