@@ -9,6 +9,7 @@ so a message decoded from a bag (rosbags) converts like one received from DDS.
 from __future__ import annotations
 
 import math
+import struct
 from dataclasses import dataclass
 
 import numpy as np
@@ -193,6 +194,47 @@ def mpc_status_message(result, config: str, ns: int, path: Path) -> MpcStatus:
                      e_psi=result.e_psi, predicted_path=path,
                      predicted_beta=result.predicted[:, 2].tolist(),
                      predicted_r=result.predicted[:, 3].tolist())
+
+
+def _aligned(offset: int, size: int) -> int:
+    return offset + (-offset) % size
+
+
+def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
+    """Stamp [ns] and predicted positions (n, 2) [m] of a serialized ``MpcStatus``.
+
+    Read from the CDR as Fast DDS writes it (little endian, alignment from the end of the
+    4-byte encapsulation header), field by field of MpcStatus.msg; the rest is skipped.
+    ``rclpy.serialization.deserialize_message`` builds five objects per predicted pose (about
+    0.4 ms a message), which the live view cannot afford at the MPC's rate. Raises ValueError
+    for a payload that is not little-endian CDR or is too short.
+    """
+    if len(raw) < 12 or raw[1] != 1:
+        raise ValueError('MpcStatus: not a little-endian CDR payload')
+    data = memoryview(raw)[4:]
+
+    def skip_string(offset: int) -> int:
+        offset = _aligned(offset, 4)
+        return offset + 4 + int.from_bytes(data[offset:offset + 4], 'little')
+
+    try:
+        sec, nanosec = struct.unpack_from('<iI', data, 0)
+        offset = skip_string(8)                         # header.frame_id
+        offset = skip_string(skip_string(offset))       # config, solver_status
+        offset = _aligned(offset + 2, 4) + 4            # solved, fallback; iterations
+        offset = _aligned(offset, 8) + 5 * 8            # solve_time ... e_psi
+        offset = skip_string(_aligned(offset, 4) + 8)   # predicted_path.header
+        offset = _aligned(offset, 4)
+        (n,) = struct.unpack_from('<I', data, offset)
+        offset += 4
+        xy = np.empty((n, 2))
+        for i in range(n):                              # PoseStamped: header, position, ...
+            offset = _aligned(skip_string(_aligned(offset, 4) + 8), 8)
+            xy[i] = struct.unpack_from('<2d', data, offset)
+            offset += 7 * 8
+    except struct.error as exc:
+        raise ValueError(f'MpcStatus: truncated payload ({exc})') from exc
+    return sec * _NS + nanosec, xy
 
 
 # --- paths ------------------------------------------------------------------------------------
