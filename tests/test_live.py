@@ -33,8 +33,8 @@ from arc_tvc_sim.core.scenario import load_scenario, scenario_dir
 from arc_tvc_sim.core.scene import course_cones
 from arc_tvc_sim.graph import Graph, node_parameters, run_graph
 from arc_tvc_sim.live import live_parameters
-from arc_tvc_sim.scene import CHANNELS
-from arc_tvc_tools.live_client import LiveClient
+from arc_tvc_sim.scene import CHANNELS, SCENE_HZ
+from arc_tvc_tools.live_client import LiveClient, live_url
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = 'afs_tvc_ac'
@@ -49,18 +49,6 @@ def short_scenario(tmp_path: Path) -> Path:
     path = tmp_path / 'short_live.yaml'
     path.write_text(yaml.safe_dump(data))
     return path
-
-
-def live_url(out: Path, timeout: float = 30.0) -> str:
-    """The address the live view printed in its log."""
-    deadline = time.monotonic() + timeout
-    log = out / 'logs' / 'arc_tvc_live.log'
-    while time.monotonic() < deadline:
-        for line in log.read_text().splitlines() if log.exists() else []:
-            if line.startswith(tp.LIVE_LINE):
-                return line.split()[-1]
-        time.sleep(0.05)
-    raise AssertionError('the live view printed no address')
 
 
 class MarkerListener:
@@ -182,12 +170,12 @@ def test_the_scene_car_stands_where_the_recorded_state_says_at_the_same_stamp(ru
     fp, vehicle = Footprint(), load_vehicle()
     cars = reader.messages[CHANNELS['car']]
     assert reader.channels[CHANNELS['car']]['schemaName'] == 'foxglove.SceneUpdate'
-    assert len(cars) >= len(states) // 4   # every second state, most of them arriving
+    assert len(cars) >= len(states) // 8   # every fourth state, most of them arriving
     decode = reader.decoder(CHANNELS['car'])
     for log_time, payload in cars:
         (entity,) = decode(payload).entities
         stamp = entity.timestamp.seconds * 10 ** 9 + entity.timestamp.nanos
-        assert stamp == log_time and stamp % 20_000_000 == 0
+        assert stamp == log_time and stamp % round(1e9 / SCENE_HZ) == 0
         m = states[stamp]
         (body,) = entity.cubes
         q = body.pose.orientation
@@ -212,7 +200,7 @@ def test_the_series_and_the_prediction_arrive_decodable(runs):
     reader = clients['reader']
     series = [reader.decoder(CHANNELS['allocator'])(p)
               for _, p in reader.messages[CHANNELS['allocator']]]
-    assert series and all(s['mode'] in (1, 2, 3) for s in series)
+    assert series and all(s.mode in (1.0, 2.0, 3.0) for s in series)
     (prediction,) = reader.decoder(CHANNELS['prediction'])(
         reader.messages[CHANNELS['prediction']][-1][1]).entities
     assert len(prediction.lines[0].points) >= 2
@@ -257,7 +245,7 @@ def test_scripts_scene_writes_the_scene_beside_the_bag(runs):
                            *scenario], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert (live.parent / 'scene.mcap').is_file()
-    assert f'car {round(DURATION * 50)}' in proc.stdout
+    assert f'car {round(DURATION * SCENE_HZ)}' in proc.stdout
     again = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'scene'), str(live),
                             *scenario], capture_output=True, text=True, timeout=120)
     assert again.returncode == 2 and 'exists already' in again.stderr

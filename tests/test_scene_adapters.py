@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 from foxglove.messages import FrameTransforms, SceneUpdate
 from mcap.reader import make_reader
-from rclpy.serialization import serialize_message
+from mcap_ros2.decoder import DecoderFactory
+from rclpy.serialization import deserialize_message, serialize_message
 from visualization_msgs.msg import Marker
 
 from arc_tvc_core.measurement import Measurement
@@ -35,14 +36,17 @@ from arc_tvc_sim.scene import (
 )
 from arc_tvc_tools.live_client import protobuf_decoder
 
+from rosmsg_fill import fill
+
 ROOT = Path(__file__).resolve().parents[1]
 GEOMETRY = scene.CarGeometry.of(load_vehicle())
+DLC = dlc_path()
 
 
-def state(k: int, path=dlc_path(), speed: float = 16.7) -> Measurement:
+def state(k: int, speed: float = 16.7) -> Measurement:
     """A car on the DLC at tick k (10 ms), steering and cambering a little."""
     x = 40.0 + speed * 0.01 * k
-    p = path.preview(path.project(x, 0.0, 0.0).s)
+    p = DLC.preview(DLC.project(x, 0.0, 0.0).s)
     return Measurement(t=0.01 * k, x=float(p.x), y=float(p.y) + 0.2, psi=float(p.psi),
                        vx=speed, vy=0.1, r=0.05, ax=0.0, ay=1.0, omega=np.full(4, 50.0),
                        delta_f=0.01 * math.sin(k / 10), gamma_r=0.02, mu_estimate=0.5)
@@ -91,6 +95,21 @@ def test_a_scene_update_decodes_to_the_entitys_primitives():
                          .encode()).entities[0]
     assert len(cones.cylinders) == len(scene.course_cones())
     assert all(c.top_scale == 0.0 and c.bottom_scale == 1.0 for c in cones.cylinders)
+
+
+def test_the_prediction_read_from_the_cdr_is_the_deserialized_one():
+    rng = np.random.default_rng(20261218)
+    for _ in range(100):
+        # Random strings everywhere shift every alignment; up to 30 predicted poses.
+        msg = fill(MpcStatus, rng, seq_len=int(rng.integers(0, 31)))
+        raw = serialize_message(msg)
+        stamp, xy = convert.prediction_of_cdr(raw)
+        ref = deserialize_message(raw, MpcStatus)
+        assert stamp == convert.stamp_ns(ref.header)
+        np.testing.assert_array_equal(xy.reshape(-1, 2), np.column_stack(
+            convert.path_points(ref.predicted_path)).reshape(-1, 2))
+    with pytest.raises(ValueError, match='truncated'):
+        convert.prediction_of_cdr(raw[:len(raw) // 2])
 
 
 def test_frame_transforms_are_map_to_base_link():
@@ -154,16 +173,17 @@ def write_bag(bag_dir: Path, n: int) -> list[Measurement]:
 def test_the_scene_file_of_a_bag_has_the_car_of_each_state_at_its_log_time(tmp_path):
     states = write_bag(tmp_path / 'bag', 100)
     result = write_scene(tmp_path / 'bag', tmp_path / 'scene.mcap')
-    assert result['messages'] == {'course': 2, 'car': 50, 'transforms': 50, 'vehicle': 100,
-                                  'prediction': 50}
+    # The car and the prediction at 25 Hz: every fourth state, every second MPC status.
+    assert result['messages'] == {'course': 2, 'car': 25, 'transforms': 25, 'vehicle': 100,
+                                  'prediction': 25}
     got: dict[str, list] = {}
     with (tmp_path / 'scene.mcap').open('rb') as f:
         for schema, channel, message in make_reader(f).iter_messages(log_time_order=True):
             got.setdefault(channel.topic, []).append((schema, message))
     cars = got[CHANNELS['car']]
-    assert [msg.log_time for _, msg in cars] == [10_000_000 * k for k in range(0, 100, 2)]
+    assert [msg.log_time for _, msg in cars] == [10_000_000 * k for k in range(0, 100, 4)]
     decode = protobuf_decoder(cars[0][0].name, cars[0][0].data)
-    for (_, msg), m in zip(cars, states[::2]):
+    for (_, msg), m in zip(cars, states[::4]):
         entity = decode(msg.data).entities[0]
         wheels = scene.car(m, GEOMETRY, 0).solids[1].position
         np.testing.assert_allclose([[c.pose.position.x, c.pose.position.y]
@@ -172,8 +192,13 @@ def test_the_scene_file_of_a_bag_has_the_car_of_each_state_at_its_log_time(tmp_p
     first = decode(courses[0][1].data).entities[0]
     assert len(first.cylinders) == len(scene.course_cones()) and not first.lines
     assert len(decode(courses[1][1].data).entities[0].lines) == 1
-    series = [json.loads(msg.data) for _, msg in got[CHANNELS['vehicle']]]
-    assert [s['t'] for s in series] == pytest.approx([m.t for m in states])
+    schema, _ = got[CHANNELS['vehicle']][0]
+    assert (schema.encoding, schema.name) == ('ros2msg', 'arc_tvc_scene/msg/VehicleSeries')
+    decode = DecoderFactory().decoder_for('cdr', schema)
+    series = [decode(msg.data) for _, msg in got[CHANNELS['vehicle']]]
+    assert [s.t for s in series] == pytest.approx([m.t for m in states])
+    e_y = path_errors(DLC, *np.array([[m.x, m.y, m.psi] for m in states]).T)[0]
+    np.testing.assert_allclose([s.e_y for s in series], e_y)
 
 
 def test_the_committed_layout_is_the_generated_one():

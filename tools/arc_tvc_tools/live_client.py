@@ -20,11 +20,14 @@ import struct
 import threading
 import time
 from collections import defaultdict
+from pathlib import Path
 from types import SimpleNamespace
 
 import websockets
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 from mcap_ros2.decoder import DecoderFactory
+
+from arc_tvc_ros.topics import LIVE_LINE
 
 SUBPROTOCOL = 'foxglove.sdk.v1'
 MESSAGE_DATA, TIME = 1, 2
@@ -168,3 +171,15 @@ def protobuf_decoder(name: str, descriptor_set: bytes):
         pool.Add(file)
     cls = message_factory.GetMessageClass(pool.FindMessageTypeByName(name))
     return cls.FromString
+
+
+def live_url(out_dir: Path, timeout: float = 30.0) -> str:
+    """The WebSocket address the live view of a run in ``out_dir`` printed in its log."""
+    log = out_dir / 'logs' / 'arc_tvc_live.log'
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        for line in log.read_text().splitlines() if log.exists() else []:
+            if line.startswith(LIVE_LINE):
+                return line.split()[-1]
+        time.sleep(0.05)
+    raise RuntimeError(f'{log}: the live view printed no address within {timeout:g} s')

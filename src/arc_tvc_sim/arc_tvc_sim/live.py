@@ -12,7 +12,8 @@ It never holds the graph up: no node waits for it at start-up (it is in no one's
 ``wait_for``), no writer waits for its best-effort readers or resends to them, and the server
 keeps at most ``backlog`` messages per client, dropping a slow client's oldest (a stalled client
 loses data, the node does not block). It runs at a lower priority (``nice``) than the graph's
-nodes, and converts and draws only what a client or an rviz display subscribes to.
+nodes, and hears, converts and draws only what a client or an rviz display subscribes to (its
+readers come and go with the subscriptions).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from __future__ import annotations
 import os
 import socket
 import threading
+from collections import Counter
 from dataclasses import dataclass
 
 import foxglove
@@ -30,7 +32,7 @@ from visualization_msgs.msg import MarkerArray
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.convert import marker_array
+from arc_tvc_ros.convert import marker_array, prediction_of_cdr
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
@@ -45,6 +47,7 @@ from arc_tvc_sim.scene import (
     COURSE,
     PREDICTION,
     SCENE_HZ,
+    SOURCES,
     SceneChannels,
     SceneFeed,
 )
@@ -94,14 +97,38 @@ def port_in_use(port: int, host: str = HOST) -> str:
 
 
 class _Listener(foxglove.ServerListener):
-    """Server callbacks (called on the server's threads: they only set a flag)."""
+    """What the clients subscribe to, counted per channel topic.
 
-    def __init__(self, resend: threading.Event) -> None:
-        self._resend = resend
+    Called on the server's threads: it only counts under a lock and sets flags, which the
+    node's timer reads.
+    """
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.subscribers: Counter = Counter()
+        self.changed = threading.Event()
+        self.resend = threading.Event()
+        """A client subscribed to the course: it is sent again."""
 
     def on_subscribe(self, client, channel) -> None:
+        with self.lock:
+            self.subscribers[channel.topic] += 1
+        self.changed.set()
         if channel.topic == CHANNELS[COURSE]:
-            self._resend.set()
+            self.resend.set()
+
+    def on_unsubscribe(self, client, channel) -> None:
+        with self.lock:
+            self.subscribers[channel.topic] -= 1
+        self.changed.set()
+
+    def topics(self) -> set[str]:
+        with self.lock:
+            return {topic for topic, n in self.subscribers.items() if n > 0}
+
+
+ALWAYS = (tp.CLOCK, tp.PATH, tp.TRAJECTORY)
+"""Topics the live view always hears: the server's time, the path of the course and e_y."""
 
 
 class LiveNode(GraphNode):
@@ -120,35 +147,63 @@ class LiveNode(GraphNode):
             schema=foxglove.Schema(name=n, encoding='ros2msg', data=defs[n].encode()))
             for t, n in tp.TYPES.items()}
         self.scene = SceneChannels(self.fox)
-        self._resend = threading.Event()
+        self.listener = _Listener()
+        self.readers: dict[str, list] = {}
+        """Topic -> its readers, only while a client or an rviz display needs the topic."""
         self._latest: dict[str, bytes] = {}
+        self.undecodable: Counter = Counter()
         self.clock_ns = 0
         try:
             self.server = foxglove.start_server(
                 name='arc_tvc', host=HOST, port=p.port, context=self.fox,
                 capabilities=[foxglove.Capability.Time], message_backlog_size=p.backlog,
-                server_listener=_Listener(self._resend))
+                server_listener=self.listener)
         except RuntimeError as exc:
             raise ConfigError(f'parameters of node {self.get_fully_qualified_name()}', 'port',
                               f'{p.port} on {HOST}: {exc}') from exc
         self.pub_scene = self.pub_course = None
+        self._had_markers = False
         print(f'{tp.LIVE_LINE} ws://{HOST}:{self.server.port}', flush=True)
 
     def configure(self) -> None:
-        for topic in tp.TYPES:
-            # The latched path: a reliable, transient-local reader gets what was published
-            # before it joined; a best-effort one hears volatile planners too.
-            qos_list = [viewer_qos()] + ([path_qos()] if topic in LATCHED else [])
-            for qos in qos_list:
-                self.create_subscription(self.classes[topic], topic,
-                                         lambda raw, t=topic: self._on_raw(t, raw), qos,
-                                         raw=True)
         if self.p.markers:
             self.pub_scene = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_SCENE,
                                                              markers_qos())
             self.pub_course = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_COURSE,
                                                               path_qos())
+        self._follow()
         self.create_timer(0.1, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def needed(self) -> set[str]:
+        """The graph's topics someone needs now.
+
+        The clients' raw channels, the sources of their scene channels and, while rviz listens,
+        those of the car and the prediction; and :data:`ALWAYS`.
+        """
+        wanted = self.listener.topics()
+        topics = set(ALWAYS) | {t for t, ch in self.raw.items() if ch.topic() in wanted}
+        for topic, keys in SOURCES.items():
+            if any(CHANNELS[k] in wanted for k in keys) or (
+                    self._markers_wanted() and {CAR, PREDICTION} & set(keys)):
+                topics.add(topic)
+        return topics
+
+    def _follow(self) -> None:
+        """Subscribe to the topics needed, leave those no longer needed.
+
+        Every reader is best effort (no writer waits for it); the latched path has a reliable,
+        transient-local one too, which gets what was published before it joined.
+        """
+        needed = self.needed()
+        for topic in set(self.readers) - needed:
+            for sub in self.readers.pop(topic):
+                self.destroy_subscription(sub)
+        for topic in needed - set(self.readers):
+            qos_list = [viewer_qos()] + ([path_qos()] if topic in LATCHED else [])
+            self.readers[topic] = [
+                self.create_subscription(self.classes[topic], topic,
+                                         lambda raw, t=topic: self._on_raw(t, raw), qos,
+                                         raw=True) for qos in qos_list]
 
     def activate(self) -> None:
         if self.pub_course is not None:
@@ -175,10 +230,16 @@ class LiveNode(GraphNode):
         if not wanted:
             return
         try:
-            msg = deserialize_message(raw, self.classes[topic])
+            msg = (prediction_of_cdr(raw) if topic == tp.MPC_STATUS
+                   else deserialize_message(raw, self.classes[topic]))
         except Exception:   # noqa: BLE001  (a foreign, undecodable payload: relayed, not drawn)
+            self.undecodable[topic] += 1
+            self.get_logger().warn(f'{topic}: undecodable message, not drawn',
+                                   throttle_duration_sec=5.0)
             return
-        for key, payload in self.feed.step(topic, msg, wanted):
+        outputs = (self.feed.prediction(*msg) if topic == tp.MPC_STATUS
+                   else self.feed.step(topic, msg, wanted))
+        for key, payload in outputs:
             if self.scene.has_sinks(key):
                 self.scene.log(key, payload, t)
             if key in (CAR, PREDICTION) and self._markers_wanted():
@@ -187,8 +248,13 @@ class LiveNode(GraphNode):
                 self.pub_course.publish(marker_array([payload]))
 
     def _poll(self) -> None:
-        if self._resend.is_set():   # a client subscribed to the course: it is sent once
-            self._resend.clear()
+        listener = self.listener
+        if listener.changed.is_set() or self._markers_wanted() != self._had_markers:
+            listener.changed.clear()
+            self._had_markers = self._markers_wanted()
+            self._follow()
+        if listener.resend.is_set():   # a client subscribed to the course: it is sent once
+            listener.resend.clear()
             self.scene.log(COURSE, self.feed.course, max(self.clock_ns,
                                                          self.feed.course.stamp_ns))
 

@@ -20,7 +20,7 @@ from arc_tvc_core.validate import COMMAND_FRAME, STATE_FRAME
 from arc_tvc_core.vehicle import WHEELS
 from arc_tvc_ros import topics as tp
 from arc_tvc_ros.topics import absolute
-from arc_tvc_sim.scene import CAR, CHANNELS, COURSE, PREDICTION
+from arc_tvc_sim.scene import CAR, CHANNELS, COURSE, PREDICTION, TRANSFORMS
 
 LAYOUT_FILE = 'docs/live-layout.json'
 """The layout in the repository, relative to its root."""
@@ -99,3 +99,19 @@ def layout() -> dict:
 def layout_text() -> str:
     """The layout as the committed file holds it (indented JSON, a newline at the end)."""
     return json.dumps(layout(), indent=2) + '\n'
+
+
+def layout_topics() -> set[str]:
+    """The channels the app subscribes to with this layout.
+
+    What its panels show, and the transforms the 3D panel follows (``/tf`` and the scene's
+    ``FrameTransforms``).
+    """
+    data = layout()
+    topics = {absolute(tp.TF), CHANNELS[TRANSFORMS]}
+    for config in data['configById'].values():
+        topics |= set(config.get('topics', {}))
+        topics |= {p['value'].partition('.')[0] for p in config.get('paths', [])}
+        if 'topicPath' in config:
+            topics.add(config['topicPath'])
+    return topics

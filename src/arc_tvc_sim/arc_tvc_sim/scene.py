@@ -4,15 +4,16 @@
 (:mod:`arc_tvc_sim.core.scene`): the car of each state, the MPC's predicted path, the course
 with the reference path, ``map`` -> ``base_link``, and the plotted series. The live view
 (:mod:`arc_tvc_sim.live`) feeds it what DDS delivers, :func:`write_scene` what a bag holds; both
-log its outputs on the Foxglove channels of :class:`SceneChannels` (Foxglove's own schemas:
-``SceneUpdate``, ``FrameTransforms``, JSON series), and the live view also publishes them as
-rviz markers (:func:`arc_tvc_ros.convert.marker_array`). :mod:`arc_tvc_sim.live_layout` is the
-Foxglove layout that shows them (docs/live.md).
+log its outputs on the Foxglove channels of :class:`SceneChannels` (Foxglove's own schemas
+``SceneUpdate`` and ``FrameTransforms``; the series as CDR with a ``ros2msg`` schema), and the
+live view also publishes them as rviz markers (:func:`arc_tvc_ros.convert.marker_array`).
+:mod:`arc_tvc_sim.live_layout` is the Foxglove layout that shows them (docs/live.md).
 """
 
 from __future__ import annotations
 
 import math
+import struct
 from collections import Counter
 from pathlib import Path
 
@@ -47,8 +48,9 @@ from arc_tvc_sim.bag import read_messages, read_metadata
 from arc_tvc_sim.core import scene
 from arc_tvc_sim.core.scenario import Scenario, load_scenario
 
-SCENE_HZ = 50.0
-"""Default rate of the car's scene [Hz of simulated time]: the MPC's, whose prediction it shows."""
+SCENE_HZ = 25.0
+"""Default rate of the car and the prediction [Hz of simulated time]: every fourth state, every
+second MPC step (a prediction costs about 0.5 ms to decode, docs/live.md)."""
 
 CAR, PREDICTION, COURSE = scene.CAR_ID, scene.PREDICTION_ID, scene.COURSE_ID
 TRANSFORMS = 'transforms'
@@ -84,9 +86,9 @@ class SceneFeed:
     cones : ndarray, shape (n, 2), or None
         The course's cones (:func:`course_of`).
     scene_hz : float
-        The car is drawn for the states whose stamps are multiples of ``1 / scene_hz``
-        (simulation time: the same states in every run and in the bag); the series take every
-        message.
+        The car and the prediction are drawn for the states and MPC steps whose stamps are
+        multiples of ``1 / scene_hz`` (simulation time: the same ones in every run and in the
+        bag); the series take every message.
     """
 
     def __init__(self, vehicle: VehicleParams, cones: np.ndarray | None,
@@ -103,8 +105,11 @@ class SceneFeed:
 
     def outputs(self, topic: str, stamp_ns: int) -> tuple[str, ...]:
         """What a message of ``topic`` stamped ``stamp_ns`` gives."""
-        if topic == tp.STATE and stamp_ns % self.period_ns:
-            return ('vehicle',)
+        if stamp_ns % self.period_ns:
+            if topic == tp.STATE:
+                return ('vehicle',)
+            if topic == tp.MPC_STATUS:
+                return ()
         return SOURCES.get(topic, ())
 
     def step(self, topic: str, msg, wanted: tuple[str, ...] | None = None
@@ -136,10 +141,7 @@ class SceneFeed:
                     m, self._tracking.project(m) if ok else None)))
         elif topic == tp.MPC_STATUS:
             x, y = convert.path_points(msg.predicted_path)
-            if np.all(np.isfinite(x)) and np.all(np.isfinite(y)):
-                out.append((PREDICTION, scene.prediction(np.column_stack([x, y]), stamp)))
-            else:
-                self.skipped[topic] += 1
+            out += self.prediction(stamp, np.column_stack([x, y]))
         elif topic in (tp.PATH, tp.TRAJECTORY):
             reason, path = convert.path_reference(msg, 0.0)
             if reason is None:
@@ -153,8 +155,20 @@ class SceneFeed:
                 stamp * 1e-9, msg.delta_mz, msg.mz_achieved, msg.fx_demand, msg.fx_achieved,
                 np.array(msg.torque, dtype=float), msg.mode, msg.stability_index)))
         elif topic == tp.TRUTH:
-            out.append(('actuators', scene.actuator_series(stamp * 1e-9, convert.truth(msg))))
+            out.append(('actuators', scene.actuator_series(
+                stamp * 1e-9, msg.delta_cmd, msg.gamma_cmd, msg.motor_torque, msg.roll)))
         return out
+
+    def prediction(self, stamp_ns: int, xy: np.ndarray) -> list[tuple[str, object]]:
+        """The output of an MPC prediction (positions (n, 2) [m]) stamped ``stamp_ns``.
+
+        :meth:`step` of an ``MpcStatus`` comes here; the live view calls it with the positions
+        read from the payload (:func:`arc_tvc_ros.convert.prediction_of_cdr`).
+        """
+        if not np.all(np.isfinite(xy)):
+            self.skipped[tp.MPC_STATUS] += 1
+            return []
+        return [(PREDICTION, scene.prediction(xy, stamp_ns))]
 
 
 # --- Foxglove -----------------------------------------------------------------------------------
@@ -209,12 +223,25 @@ def frame_transforms(stamp_ns: int, translation: np.ndarray,
         rotation=Quaternion(x=q[0], y=q[1], z=q[2], w=q[3]))])
 
 
-def series_schema(key: str) -> dict:
-    """JSON schema of a series channel: its fields, numbers or null (not a number)."""
+CDR_LE = b'\x00\x01\x00\x00'
+"""CDR encapsulation header (little endian), which every CDR payload begins with."""
+
+
+def series_schema(key: str) -> foxglove.Schema:
+    """The ``ros2msg`` schema of a series channel: its fields, float64 each, commented."""
+    name = f'arc_tvc_scene/msg/{key.capitalize()}Series'
+    text = ''.join(f'float64 {field}  # {what}\n' for field, what in scene.SERIES[key].items())
+    return foxglove.Schema(name=name, encoding='ros2msg', data=text.encode())
+
+
+def series_cdr(key: str, values: dict[str, float]) -> bytes:
+    """One series sample as CDR (the fields of :data:`arc_tvc_sim.core.scene.SERIES` in order).
+
+    A struct of float64 only: the encapsulation header, then the values, 8-byte aligned from
+    the start of the data.
+    """
     fields = scene.SERIES[key]
-    return {'type': 'object', 'title': f'arc_tvc.{key}',
-            'properties': {name: {'type': ['number', 'null'], 'description': text}
-                           for name, text in fields.items()}}
+    return CDR_LE + struct.pack(f'<{len(fields)}d', *(values[f] for f in fields))
 
 
 class SceneChannels:
@@ -230,8 +257,8 @@ class SceneChannels:
                          TRANSFORMS: FrameTransformsChannel(CHANNELS[TRANSFORMS],
                                                             context=context)}
         for key in SERIES:
-            self.channels[key] = foxglove.Channel(CHANNELS[key], schema=series_schema(key),
-                                                  context=context)
+            self.channels[key] = foxglove.Channel(CHANNELS[key], message_encoding='cdr',
+                                                  schema=series_schema(key), context=context)
 
     def has_sinks(self, key: str) -> bool:
         return self.channels[key].has_sinks()
@@ -244,7 +271,7 @@ class SceneChannels:
         elif key == TRANSFORMS:
             channel.log(frame_transforms(*payload), log_time=log_time)
         else:
-            channel.log(payload, log_time=log_time)
+            channel.log(series_cdr(key, payload), log_time=log_time)
 
 
 SCENE_FILE = 'scene.mcap'

@@ -119,12 +119,12 @@ def test_vehicle_series_against_a_straight_path():
     assert series['e_psi_deg'] == pytest.approx(math.degrees(0.1))
     assert series['beta_deg'] == pytest.approx(math.degrees(math.atan2(0.9, 38.0)))
     assert series['speed_kmh'] == pytest.approx(3.6 * math.hypot(38.0, 0.9))
-    assert set(series) == set(scene.SERIES['vehicle'])
+    assert list(series) == list(scene.SERIES['vehicle'])
 
 
-def test_series_carry_none_for_what_is_not_a_number():
-    series = scene.vehicle_series(measurement(vy=math.nan), None)
-    assert series['e_y'] is None and series['beta_deg'] is None
-    alloc = scene.allocator_series(0.0, math.inf, 1.0, 0.0, 0.0, np.zeros(4), 2, 0.5)
-    assert alloc['delta_mz'] is None and alloc['mode'] == 2
-    assert set(alloc) == set(scene.SERIES['allocator'])
+def test_series_have_their_fields_in_order_and_nan_without_a_path():
+    series = scene.vehicle_series(measurement(), None)
+    assert math.isnan(series['e_y']) and math.isnan(series['e_psi_deg'])
+    alloc = scene.allocator_series(0.0, 10.0, 1.0, 0.0, 0.0, np.arange(4.0), 2, 0.5)
+    assert list(alloc) == list(scene.SERIES['allocator'])
+    assert alloc['mode'] == 2.0 and alloc['torque_rr'] == 3.0

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from arc_tvc_core.measurement import Measurement, PlantTruth
+from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.path import Projection, ReferencePath
 from arc_tvc_core.vehicle import WHEELS, G, VehicleParams
 from arc_tvc_sim.core.iso3888 import Footprint, course
@@ -231,42 +231,41 @@ SERIES = {
         **{f'torque_{w}': f'{w.upper()} motor torque, actual [N m]' for w in WHEELS},
         'roll_deg': 'body roll [deg]'},
 }
-"""The plotted series: per series, field -> what it is [unit]. ``vehicle`` from each state,
-``allocator`` from each wheel command, ``actuators`` from each plant truth."""
+"""The plotted series: per series, field -> what it is [unit], in this order. ``vehicle`` from
+each state, ``allocator`` from each wheel command, ``actuators`` from each plant truth. Every
+field is a float64; NaN where there is no value (a viewer's plot leaves a gap)."""
 
 
-def _finite(value: float) -> float | None:
-    """A JSON-safe number: None for NaN and infinities."""
-    value = float(value)
-    return value if math.isfinite(value) else None
-
-
-def vehicle_series(m: Measurement, projection: Projection | None) -> dict[str, float | None]:
-    """The ``vehicle`` series of a measurement (errors None without a reference path)."""
-    return {'t': m.t, 'e_y': None if projection is None else _finite(projection.e_y),
-            'e_psi_deg': None if projection is None else _finite(math.degrees(projection.e_psi)),
-            'beta_deg': _finite(math.degrees(m.beta)),
-            'delta_f_deg': _finite(math.degrees(m.delta_f)),
-            'gamma_r_deg': _finite(math.degrees(m.gamma_r)),
-            'speed_kmh': _finite(3.6 * math.hypot(m.vx, m.vy)),
-            'r_deg_s': _finite(math.degrees(m.r)), 'ay_g': _finite(m.ay / G)}
+def vehicle_series(m: Measurement, projection: Projection | None) -> dict[str, float]:
+    """The ``vehicle`` series of a measurement (errors NaN without a reference path)."""
+    e_y, e_psi = (math.nan, math.nan) if projection is None else (projection.e_y,
+                                                                   projection.e_psi)
+    return {'t': m.t, 'e_y': e_y, 'e_psi_deg': math.degrees(e_psi),
+            'beta_deg': math.degrees(m.beta), 'delta_f_deg': math.degrees(m.delta_f),
+            'gamma_r_deg': math.degrees(m.gamma_r), 'speed_kmh': 3.6 * math.hypot(m.vx, m.vy),
+            'r_deg_s': math.degrees(m.r), 'ay_g': m.ay / G}
 
 
 def allocator_series(t: float, delta_mz: float, mz_achieved: float, fx_demand: float,
                      fx_achieved: float, torque: np.ndarray, mode: int,
-                     stability_index: float) -> dict[str, float | None]:
+                     stability_index: float) -> dict[str, float]:
     """The ``allocator`` series of one allocation (torques shape (4,) [N m])."""
-    out = {'t': t, 'delta_mz': _finite(delta_mz), 'mz_achieved': _finite(mz_achieved),
-           'fx_demand': _finite(fx_demand), 'fx_achieved': _finite(fx_achieved)}
-    out.update({f'torque_{w}': _finite(v) for w, v in zip(WHEELS, torque)})
-    out.update(mode=int(mode), stability_index=_finite(stability_index))
+    out = {'t': t, 'delta_mz': delta_mz, 'mz_achieved': mz_achieved, 'fx_demand': fx_demand,
+           'fx_achieved': fx_achieved}
+    out.update({f'torque_{w}': float(v) for w, v in zip(WHEELS, torque)})
+    out.update(mode=float(mode), stability_index=stability_index)
     return out
 
 
-def actuator_series(t: float, truth: PlantTruth) -> dict[str, float | None]:
-    """The ``actuators`` series of the plant's truth."""
-    out = {'t': t, 'delta_cmd_deg': _finite(math.degrees(truth.delta_cmd)),
-           'gamma_cmd_deg': _finite(math.degrees(truth.gamma_cmd))}
-    out.update({f'torque_{w}': _finite(v) for w, v in zip(WHEELS, truth.torque)})
-    out['roll_deg'] = _finite(math.degrees(truth.roll))
+def actuator_series(t: float, delta_cmd: float, gamma_cmd: float, torque,
+                    roll: float) -> dict[str, float]:
+    """The ``actuators`` series of the plant's truth (``arc_tvc_msgs/PlantTruth`` fields).
+
+    ``delta_cmd``, ``gamma_cmd`` [rad]: the commands the plant took; ``torque`` (4,) [N m]: the
+    motors' actual torque; ``roll`` [rad].
+    """
+    out = {'t': t, 'delta_cmd_deg': math.degrees(delta_cmd),
+           'gamma_cmd_deg': math.degrees(gamma_cmd)}
+    out.update({f'torque_{w}': float(v) for w, v in zip(WHEELS, torque)})
+    out['roll_deg'] = math.degrees(roll)
     return out
