@@ -18,7 +18,10 @@ import psutil
 from arc_tvc_sim.bag import read_messages
 from arc_tvc_sim.core.scenario import load_scenario
 from arc_tvc_sim.graph import RT_PRIORITIES, Graph, node_parameters
+from arc_tvc_sim.live import live_parameters
+from arc_tvc_sim.live_layout import layout_topics
 from arc_tvc_sim.sil import run_sil
+from arc_tvc_tools.live_client import LiveClient, live_url
 
 
 def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -> dict:
@@ -33,7 +36,7 @@ def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -
 
 
 def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
-                     sample_period: float = 0.5, fifo: bool = False) -> dict:
+                     sample_period: float = 0.5, fifo: bool = False, live: str = '') -> dict:
     """A realtime run of ``duration`` s on a gentle weave at 60 km/h, and its figures.
 
     Returns per node CPU % of one core and peak RSS [MB] (psutil, sampled every
@@ -49,7 +52,11 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
     under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
     host deschedules it), not the load of other processes. With ``fifo`` the nodes run under
     SCHED_FIFO (:data:`~arc_tvc_sim.graph.RT_PRIORITIES`, as :func:`node_parameters` sets
-    them), without it under the default scheduler (priority 0), for comparison.
+    them), without it under the default scheduler (priority 0), for comparison. With ``live``
+    the live view runs beside the graph (``arc_tvc_live`` in the CPU figures) with a client
+    reading all it subscribed to: ``'layout'`` the channels the Foxglove layout shows
+    (:func:`arc_tvc_sim.live_layout.layout_topics`), ``'all'`` every channel
+    (``live_client``: the messages and bytes it received, per topic).
     """
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -67,8 +74,15 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
         params = node_parameters(scenario, config, 'realtime', bag)
         for name in RT_PRIORITIES if not fifo else ():
             params[name]['ros__parameters']['sched_priority'] = 0
+        client = None
+        if live:
+            params.update(live_parameters(scenario, 'realtime', 0))
         with Graph(params, tmp / 'run') as graph:
             graph.wait_ready()
+            if live:
+                shown = layout_topics()
+                client = LiveClient(live_url(tmp / 'run'), keep=False,
+                                    wanted=None if live == 'all' else shown.__contains__).start()
             procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}
 
             def cpu(p: psutil.Process) -> float:
@@ -109,6 +123,9 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
             for thread in threads:
                 thread.join()
             wall = time.monotonic() - t0
+            if client is not None:
+                time.sleep(0.5)
+                client.stop()
         # The plant's last state ends the run: after it the controllers' state inputs and their
         # outputs lapse until they are stopped, which their deadlines count too.
         state_times = [t for _, t, _ in read_messages(bag, ['/vehicle/state'])]
@@ -126,7 +143,7 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
                             misses[key] = int(kv.value)
                     elif kv.key.startswith('latency_'):
                         latency[kv.key[8:].removesuffix('_s')] = float(kv.value)
-    return {
+    out = {
         'duration_s': duration, 'wall_s': wall,
         'latency_ms': {'p50': 1e3 * latency['p50'], 'p99': 1e3 * latency['p99'],
                        'max': 1e3 * latency['max'], 'n': int(latency['n'])},
@@ -139,3 +156,39 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
         'stalls': {'over_10ms': len(stalls), 'over_20ms': sum(s > 0.02 for s in stalls),
                    'max_ms': 1e3 * max(stalls, default=0.0), 'scheduler': probe_scheduler[0]},
     }
+    if client is not None:
+        out['live_client'] = {'messages': sum(client.counts.values()), 'bytes': client.bytes,
+                              'per_topic': dict(client.counts), 'error': repr(client.error)
+                              if client.error else ''}
+    return out
+
+
+def lockstep_live(scenario_name: str, config: str, reps: int = 3) -> dict:
+    """Lockstep wall time [s] of a run alone and with the live view and a client reading all.
+
+    The runs alternate (alone, live, alone, ...) so that the machine's load falls on both;
+    medians of ``reps`` each, start-up excluded. Returns per case ``wall_s``, all walls and
+    the real-time factor, and for the live runs the messages the client received.
+    """
+    scenario = load_scenario(scenario_name)
+    walls: dict[str, list[float]] = {'alone': [], 'live': []}
+    received = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(reps):
+            for case in ('alone', 'live'):
+                out = Path(tmp) / f'{case}{i}'
+                params = node_parameters(scenario, config, 'lockstep', out / 'bag')
+                if case == 'live':
+                    params.update(live_parameters(scenario, 'lockstep', 0))
+                with Graph(params, out) as graph:
+                    graph.wait_ready()
+                    client = (LiveClient(live_url(out), keep=False).start() if case == 'live'
+                              else None)
+                    walls[case].append(graph.run())
+                    if client is not None:
+                        time.sleep(0.5)
+                        client.stop()
+                        received.append(sum(client.counts.values()))
+    return {case: {'wall_s': statistics.median(w), 'walls_s': w,
+                   'real_time_factor': scenario.duration / statistics.median(w)}
+            for case, w in walls.items()} | {'client_messages': received}
