@@ -40,6 +40,9 @@ ROOT = Path(__file__).resolve().parents[1]
 CONFIG = 'afs_tvc_ac'
 DETERMINISTIC = [t for t in TOPICS if t not in (*WALL_TIME_TOPICS, tp.ACKERMANN)]
 DURATION = 3.0
+ODOM = '/vehicle/odom'
+LATER = (ODOM, '/timing', '/diagnostics')
+"""Channels the first clients do not subscribe to (the live view does not hear them yet)."""
 
 
 def short_scenario(tmp_path: Path) -> Path:
@@ -88,9 +91,11 @@ class MarkerListener:
 def runs(tmp_path_factory):
     """The same short lockstep run without the live view, and with it and four clients.
 
-    A client reading everything, a stalled one (subscribed, never reading) and one that leaves
-    at 50 % of the run are there from before the start; a fourth connects at 30 % of the run;
-    rviz's stand-in subscribes to the markers before the start.
+    From before the start: a client reading every channel but three (``LATER``), a stalled one
+    on the same channels (subscribed, never reading), and one on ``/vehicle/odom`` only that
+    leaves at 50 % of the run; at 30 % a fourth subscribes to all but ``/vehicle/odom``. So the
+    live view starts its readers of ``timing`` and ``/diagnostics`` mid-run and ends its reader
+    of ``vehicle/odom`` mid-run. rviz's stand-in subscribes to the markers before the start.
     """
     tmp = tmp_path_factory.mktemp('live')
     scenario = load_scenario(short_scenario(tmp))
@@ -104,7 +109,7 @@ def runs(tmp_path_factory):
     def progress(fraction: float) -> None:
         # On the graph's log thread: a client starting or leaving must not hold it up.
         if fraction >= 0.3 and 'late' not in clients:
-            clients['late'] = LiveClient(url[0])
+            clients['late'] = LiveClient(url[0], wanted=lambda t: t != ODOM)
             threading.Thread(target=clients['late'].start, daemon=True).start()
         if fraction >= 0.5 and not left.is_set():
             left.set()
@@ -115,9 +120,10 @@ def runs(tmp_path_factory):
         with Graph(params, tmp / 'live', progress=progress) as graph:
             graph.wait_ready()
             url[0] = live_url(tmp / 'live')
-            clients['reader'] = LiveClient(url[0]).start()
-            clients['stalled'] = LiveClient(url[0], stall=True).start()
-            clients['left'] = LiveClient(url[0]).start()
+            clients['reader'] = LiveClient(url[0], wanted=lambda t: t not in LATER).start()
+            clients['stalled'] = LiveClient(url[0], wanted=lambda t: t not in LATER,
+                                            stall=True).start()
+            clients['left'] = LiveClient(url[0], wanted=lambda t: t == ODOM).start()
             deadline = time.monotonic() + 10.0
             while markers.node.count_publishers(tp.VIZ_COURSE) == 0 and \
                     time.monotonic() < deadline:
@@ -160,7 +166,8 @@ def test_a_client_decodes_the_state_channel_as_recorded(runs):
         ref = states[stamp]
         assert [msg.x, msg.y, msg.psi, msg.vx, msg.delta_f] == [ref.x, ref.y, ref.psi, ref.vx,
                                                                  ref.delta_f]
-    assert reader.times and max(reader.times) == round(DURATION * 1e9)   # /clock, the end
+    # The server's time: the plant's, up to the end time of the last /clock.
+    assert reader.times and max(reader.times) == round(DURATION * 1e9)
 
 
 def test_the_scene_car_stands_where_the_recorded_state_says_at_the_same_stamp(runs):
@@ -210,7 +217,8 @@ def test_clients_that_join_late_leave_early_or_stall(runs):
     _, live, clients, _ = runs
     states = len(recorded_states(live))
     left = clients['left']
-    assert left.error is None and 0 < left.counts['/vehicle/state'] < states
+    assert left.error is None and 0 < left.counts[ODOM] < states
+    assert set(left.counts) == {ODOM}
     late = clients['late']
     assert late.error is None
     (course,) = late.decoder(CHANNELS['course'])(
@@ -218,6 +226,7 @@ def test_clients_that_join_late_leave_early_or_stall(runs):
     assert len(course.cylinders) == len(course_cones())
     assert len(course.lines) == 1   # the reference path had arrived
     assert 0 < late.counts['/vehicle/state'] < states
+    assert late.counts['/timing'] > 0 and ODOM not in late.counts
     # The stalled one read nothing once subscribed (before the start): the server kept what it
     # could for it and dropped the rest, and the run went on (the payloads are the same).
     assert clients['stalled'].error is None and clients['stalled'].counts['/vehicle/state'] == 0

@@ -29,9 +29,11 @@ from arc_tvc_sim.live_layout import LAYOUT_FILE, layout_text
 from arc_tvc_sim.recorder import message_definitions, type_hash
 from arc_tvc_sim.scene import (
     CHANNELS,
+    SOURCES,
     SceneFeed,
     frame_transforms,
     scene_update,
+    series_schema,
     write_scene,
 )
 from arc_tvc_tools.live_client import protobuf_decoder
@@ -222,3 +224,15 @@ def test_the_committed_layout_is_the_generated_one():
         topic, _, name = value.partition('.')
         assert name in series[topic], value
     assert data['configById']['Table!state']['topicPath'] == '/vehicle/state'
+
+
+def test_the_docs_channel_table_lists_the_scene_channels_and_their_sources():
+    from test_docs_tables import code, table_with
+    rows = table_with((ROOT / 'docs' / 'live.md').read_text(), 'channel', 'encoding, schema')
+    listed = {code(r['channel']): r for r in rows[1:]}   # the first row: the graph's topics
+    assert set(listed) == set(CHANNELS.values())
+    for key, channel in CHANNELS.items():
+        sources = {t for t, keys in SOURCES.items() if key in keys}
+        assert all(f'`{t}`' in listed[channel]['from'] for t in sources), channel
+        if key in scene.SERIES:
+            assert series_schema(key).name in listed[channel]['encoding, schema']

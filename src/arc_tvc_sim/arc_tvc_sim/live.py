@@ -5,8 +5,9 @@ A node beside the graph (docs/live.md). It listens to every topic of the graph
 (raw CDR, ``ros2msg`` schemas: what the recorder writes) on a Foxglove WebSocket server, and
 draws the scene (:class:`arc_tvc_sim.scene.SceneFeed`) on the scene channels
 (:data:`arc_tvc_sim.scene.CHANNELS`) and as rviz markers on ``viz/scene`` and ``viz/course``.
-Every message is logged at its stamp and the server's time is ``/clock``, so a client sees the
-run on simulation time, in lockstep and in realtime alike.
+Every message is logged at its stamp and the server's time is the newest ``/clock`` or state
+heard (the simulation clock), so a client sees the run on simulation time, in lockstep and in
+realtime alike.
 
 It never holds the graph up: no node waits for it at start-up (it is in no one's
 ``wait_for``), no writer waits for its best-effort readers or resends to them, and the server
@@ -127,11 +128,16 @@ class _Listener(foxglove.ServerListener):
             return {topic for topic, n in self.subscribers.items() if n > 0}
 
 
-ALWAYS = (tp.CLOCK, tp.PATH, tp.TRAJECTORY)
-"""Topics the live view always hears: the server's time, the path of the course and e_y."""
+ALWAYS = (tp.PATH, tp.TRAJECTORY)
+"""Topics the live view always hears: the path of the course and of e_y."""
 
 
 class LiveNode(GraphNode):
+    """The live view (see the module): its server starts at construction.
+
+    From configure on, its readers follow what the clients and rviz subscribe to.
+    """
+
     def __init__(self) -> None:
         super().__init__(NAME, LiveParams)
         p = self.p
@@ -162,7 +168,8 @@ class LiveNode(GraphNode):
             raise ConfigError(f'parameters of node {self.get_fully_qualified_name()}', 'port',
                               f'{p.port} on {HOST}: {exc}') from exc
         self.pub_scene = self.pub_course = None
-        self._had_markers = False
+        self.rviz = False
+        """An rviz display subscribes to viz/scene (refreshed every 0.1 s)."""
         print(f'{tp.LIVE_LINE} ws://{HOST}:{self.server.port}', flush=True)
 
     def configure(self) -> None:
@@ -184,7 +191,7 @@ class LiveNode(GraphNode):
         topics = set(ALWAYS) | {t for t, ch in self.raw.items() if ch.topic() in wanted}
         for topic, keys in SOURCES.items():
             if any(CHANNELS[k] in wanted for k in keys) or (
-                    self._markers_wanted() and {CAR, PREDICTION} & set(keys)):
+                    self.rviz and {CAR, PREDICTION} & set(keys)):
                 topics.add(topic)
         return topics
 
@@ -209,7 +216,7 @@ class LiveNode(GraphNode):
         if self.pub_course is not None:
             self.pub_course.publish(marker_array([self.feed.course]))
 
-    def _markers_wanted(self) -> bool:
+    def _rviz(self) -> bool:
         return self.pub_scene is not None and self.pub_scene.get_subscription_count() > 0
 
     def _on_raw(self, topic: str, raw: bytes) -> None:
@@ -218,7 +225,7 @@ class LiveNode(GraphNode):
                 return      # the other reader had it already
             self._latest[topic] = raw
         t = stamp_of(raw, topic == tp.TF)
-        if topic == tp.CLOCK:
+        if topic in (tp.CLOCK, tp.STATE) and t > self.clock_ns:   # the plant's time
             self.clock_ns = t
             self.server.broadcast_time(t)
         channel = self.raw[topic]
@@ -226,7 +233,7 @@ class LiveNode(GraphNode):
             channel.log(raw, log_time=t)
         wanted = tuple(k for k in self.feed.outputs(topic, t)
                        if k == COURSE or self.scene.has_sinks(k)
-                       or (k in (CAR, PREDICTION) and self._markers_wanted()))
+                       or (k in (CAR, PREDICTION) and self.rviz))
         if not wanted:
             return
         try:
@@ -242,16 +249,17 @@ class LiveNode(GraphNode):
         for key, payload in outputs:
             if self.scene.has_sinks(key):
                 self.scene.log(key, payload, t)
-            if key in (CAR, PREDICTION) and self._markers_wanted():
+            if key in (CAR, PREDICTION) and self.rviz:
                 self.pub_scene.publish(marker_array([payload]))
             elif key == COURSE and self.pub_course is not None:
                 self.pub_course.publish(marker_array([payload]))
 
     def _poll(self) -> None:
         listener = self.listener
-        if listener.changed.is_set() or self._markers_wanted() != self._had_markers:
+        rviz = self._rviz()
+        if listener.changed.is_set() or rviz != self.rviz:
             listener.changed.clear()
-            self._had_markers = self._markers_wanted()
+            self.rviz = rviz
             self._follow()
         if listener.resend.is_set():   # a client subscribed to the course: it is sent once
             listener.resend.clear()
