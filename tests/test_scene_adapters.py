@@ -19,7 +19,7 @@ from visualization_msgs.msg import Marker
 from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.path import dlc_path
 from arc_tvc_core.vehicle import load_vehicle
-from arc_tvc_msgs.msg import MpcStatus
+from arc_tvc_msgs.msg import MpcStatus, PlantTruth, StepTiming, VehicleState, WheelCommand
 from arc_tvc_ros import convert
 from arc_tvc_ros import topics as tp
 from arc_tvc_sim.bag import BagWriter
@@ -114,6 +114,24 @@ def test_the_prediction_read_from_the_cdr_is_the_deserialized_one():
         convert.prediction_of_cdr(raw[:len(raw) // 2])
 
 
+@pytest.mark.parametrize('cls', [VehicleState, PlantTruth, WheelCommand, StepTiming])
+def test_the_cdr_reader_reads_what_rclpy_deserializes(cls):
+    rng = np.random.default_rng(20261219)
+    reader = convert.CdrReader(cls)
+    for _ in range(50):
+        raw = serialize_message(fill(cls, rng))
+        got, ref = reader(raw), deserialize_message(raw, cls)
+        assert (got.header.stamp.sec, got.header.stamp.nanosec, got.header.frame_id) == (
+            ref.header.stamp.sec, ref.header.stamp.nanosec, ref.header.frame_id)
+        for name in list(cls.get_fields_and_field_types())[1:]:
+            a, b = getattr(got, name), getattr(ref, name)
+            assert (list(a) == list(b)) if isinstance(a, tuple) else a == b, name
+    with pytest.raises(ValueError, match='truncated'):
+        reader(raw[:len(raw) // 2])
+    with pytest.raises(ValueError, match='not read'):
+        convert.CdrReader(MpcStatus)
+
+
 def test_frame_transforms_are_map_to_base_link():
     m = state(5)
     msg = frame_transforms(50_000_000, *scene.base_link(m))
@@ -124,8 +142,17 @@ def test_frame_transforms_are_map_to_base_link():
     assert 2.0 * math.atan2(tf.rotation.z, tf.rotation.w) == pytest.approx(m.psi)
 
 
-def test_the_feed_draws_the_car_at_the_scene_rate_and_the_series_at_every_state():
-    feed = SceneFeed(load_vehicle(), scene.course_cones(), scene_hz=50.0)
+def test_the_feed_draws_the_car_and_the_series_at_their_rates():
+    feed = SceneFeed(load_vehicle(), scene.course_cones(), scene_hz=25.0, series_hz=50.0)
+    assert [feed.outputs(tp.STATE, 10_000_000 * k) for k in range(5)] == [
+        ('car', 'transforms', 'vehicle'), (), ('vehicle',), (), ('car', 'transforms', 'vehicle')]
+    assert [feed.outputs(tp.MPC_STATUS, 20_000_000 * k) for k in range(3)] == [
+        ('prediction',), (), ('prediction',)]
+    assert feed.outputs(tp.PATH, 123) == ('course',)
+
+
+def test_the_feed_draws_the_car_of_a_state_and_its_errors_to_the_path():
+    feed = SceneFeed(load_vehicle(), scene.course_cones(), scene_hz=50.0, series_hz=100.0)
     (course,) = feed.step(tp.PATH, convert.path_message(dlc_path()))
     assert course[0] == 'course' and len(course[1].lines) == 1
     out = [feed.step(tp.STATE, convert.state_message(state(k), 10_000_000 * k))
@@ -175,8 +202,9 @@ def write_bag(bag_dir: Path, n: int) -> list[Measurement]:
 def test_the_scene_file_of_a_bag_has_the_car_of_each_state_at_its_log_time(tmp_path):
     states = write_bag(tmp_path / 'bag', 100)
     result = write_scene(tmp_path / 'bag', tmp_path / 'scene.mcap')
-    # The car and the prediction at 25 Hz: every fourth state, every second MPC status.
-    assert result['messages'] == {'course': 2, 'car': 25, 'transforms': 25, 'vehicle': 100,
+    # The car and the prediction at 25 Hz: every fourth state, every second MPC status; the
+    # series at 50 Hz.
+    assert result['messages'] == {'course': 2, 'car': 25, 'transforms': 25, 'vehicle': 50,
                                   'prediction': 25}
     got: dict[str, list] = {}
     with (tmp_path / 'scene.mcap').open('rb') as f:
@@ -198,8 +226,8 @@ def test_the_scene_file_of_a_bag_has_the_car_of_each_state_at_its_log_time(tmp_p
     assert (schema.encoding, schema.name) == ('ros2msg', 'arc_tvc_scene/msg/VehicleSeries')
     decode = DecoderFactory().decoder_for('cdr', schema)
     series = [decode(msg.data) for _, msg in got[CHANNELS['vehicle']]]
-    assert [s.t for s in series] == pytest.approx([m.t for m in states])
-    e_y = path_errors(DLC, *np.array([[m.x, m.y, m.psi] for m in states]).T)[0]
+    assert [s.t for s in series] == pytest.approx([m.t for m in states[::2]])
+    e_y = path_errors(DLC, *np.array([[m.x, m.y, m.psi] for m in states[::2]]).T)[0]
     np.testing.assert_allclose([s.e_y for s in series], e_y)
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import struct
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -200,6 +201,88 @@ def _aligned(offset: int, size: int) -> int:
     return offset + (-offset) % size
 
 
+def _cdr_string(data: memoryview, offset: int) -> tuple[int, str]:
+    offset = _aligned(offset, 4)
+    n = int.from_bytes(data[offset:offset + 4], 'little')
+    if n < 1 or offset + 4 + n > len(data):
+        raise ValueError('bad string length')
+    return offset + 4 + n, bytes(data[offset + 4:offset + 3 + n]).decode()
+
+
+_CDR_PRIMITIVES = {'double': 'd', 'float': 'f', 'int8': 'b', 'uint8': 'B', 'int16': 'h',
+                   'uint16': 'H', 'int32': 'i', 'uint32': 'I', 'int64': 'q', 'uint64': 'Q',
+                   'boolean': '?', 'octet': 'B', 'char': 'B', 'byte': 'B'}
+
+
+class CdrReader:
+    """Serialized messages of one type into namespaces of the same fields, read from the CDR.
+
+    For types whose fields are a ``std_msgs/Header``, then primitives, fixed arrays of
+    primitives and strings (the state, the truth, the commands), and for readers that only
+    look (the live view): ``rclpy.serialization.deserialize_message`` runs the message class's
+    Python field setters, several times the cost of one ``struct`` call per run of fixed-size
+    fields. The CDR is read as Fast DDS writes it (little endian, alignment from the end of the
+    4-byte encapsulation header); arrays come as tuples. Raises ValueError for a type it cannot
+    read, and for a payload that is not little-endian CDR or is too short.
+    """
+
+    def __init__(self, cls: type) -> None:
+        fields = list(cls.get_fields_and_field_types().items())
+        if not fields or fields[0][1] != 'std_msgs/Header':
+            raise ValueError(f'{cls.__name__}: its first field is not a std_msgs/Header')
+        self._runs: list = []   # a string field's name, or a run of fixed-size fields
+        for name, kind in fields[1:]:
+            base, _, count = kind.partition('[')
+            if kind == 'string':
+                self._runs.append(name)
+                continue
+            if base not in _CDR_PRIMITIVES or (count and not count[:-1].isdigit()):
+                raise ValueError(f'{cls.__name__}.{name}: {kind} is not read')
+            field = (name, _CDR_PRIMITIVES[base], int(count[:-1]) if count else 0)
+            if not self._runs or isinstance(self._runs[-1], str):
+                self._runs.append([])
+            self._runs[-1].append(field)
+        self._formats: dict[tuple[int, int], tuple[struct.Struct, int]] = {}
+
+    def _format(self, run: int, residue: int) -> tuple[struct.Struct, int]:
+        """The struct of run ``run`` starting at ``residue`` mod 8, and its size [bytes]."""
+        key = (run, residue)
+        if key not in self._formats:
+            position, parts = residue, ['<']
+            for _, code, count in self._runs[run]:
+                size = struct.calcsize(code)
+                pad = (-position) % size
+                parts.append(f'{pad}x{max(count, 1)}{code}')
+                position += pad + size * max(count, 1)
+            self._formats[key] = (struct.Struct(''.join(parts)), position - residue)
+        return self._formats[key]
+
+    def __call__(self, raw: bytes) -> SimpleNamespace:
+        if len(raw) < 12 or raw[1] != 1:
+            raise ValueError('not a little-endian CDR payload')
+        data = memoryview(raw)[4:]
+        try:
+            sec, nanosec = struct.unpack_from('<iI', data, 0)
+            offset, frame_id = _cdr_string(data, 8)
+            out = SimpleNamespace(header=SimpleNamespace(
+                stamp=SimpleNamespace(sec=sec, nanosec=nanosec), frame_id=frame_id))
+            for i, run in enumerate(self._runs):
+                if isinstance(run, str):
+                    offset, value = _cdr_string(data, offset)
+                    setattr(out, run, value)
+                    continue
+                fmt, size = self._format(i, offset % 8)
+                values = fmt.unpack_from(data, offset)
+                offset += size
+                j = 0
+                for name, _, count in run:
+                    setattr(out, name, tuple(values[j:j + count]) if count else values[j])
+                    j += max(count, 1)
+        except (struct.error, ValueError) as exc:
+            raise ValueError(f'truncated payload ({exc})') from exc
+        return out
+
+
 def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
     """Stamp [ns] and predicted positions (n, 2) [m] of a serialized ``MpcStatus``.
 
@@ -214,8 +297,7 @@ def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
     data = memoryview(raw)[4:]
 
     def skip_string(offset: int) -> int:
-        offset = _aligned(offset, 4)
-        return offset + 4 + int.from_bytes(data[offset:offset + 4], 'little')
+        return _cdr_string(data, offset)[0]
 
     try:
         sec, nanosec = struct.unpack_from('<iI', data, 0)
@@ -232,7 +314,7 @@ def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
             offset = _aligned(skip_string(_aligned(offset, 4) + 8), 8)
             xy[i] = struct.unpack_from('<2d', data, offset)
             offset += 7 * 8
-    except struct.error as exc:
+    except (struct.error, ValueError) as exc:
         raise ValueError(f'MpcStatus: truncated payload ({exc})') from exc
     return sec * _NS + nanosec, xy
 

@@ -33,7 +33,7 @@ from visualization_msgs.msg import MarkerArray
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.convert import marker_array, prediction_of_cdr
+from arc_tvc_ros.convert import CdrReader, marker_array, prediction_of_cdr
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
@@ -48,6 +48,7 @@ from arc_tvc_sim.scene import (
     COURSE,
     PREDICTION,
     SCENE_HZ,
+    SERIES_HZ,
     SOURCES,
     SceneChannels,
     SceneFeed,
@@ -67,8 +68,9 @@ class LiveParams(NodeParams):
                   DEFAULT_PORT)
     course: str = d("the course drawn: 'iso3888' (the ISO 3888-1 cones of the DLC) or 'none'",
                     'iso3888')
-    scene_hz: float = d('rate of the car in the scene and the markers [Hz of simulated time]',
-                        SCENE_HZ)
+    scene_hz: float = d('rate of the car and the prediction in the scene and the markers [Hz of '
+                        'simulated time]', SCENE_HZ)
+    series_hz: float = d('rate of the plotted series [Hz of simulated time]', SERIES_HZ)
     backlog: int = d('messages the server keeps per client; a client that falls behind loses '
                      'the oldest', 1024)
     markers: bool = d('publish the scene as rviz markers on viz/scene and viz/course', True)
@@ -80,7 +82,8 @@ class LiveParams(NodeParams):
         require(0 <= self.port <= 65535, 'port', 'must be in [0, 65535]')
         require(self.course in COURSES, 'course',
                 f'expected one of {list(COURSES)}, got {self.course!r}')
-        require(0.0 < self.scene_hz <= 1000.0, 'scene_hz', 'must be in (0, 1000] Hz')
+        for name in ('scene_hz', 'series_hz'):
+            require(0.0 < getattr(self, name) <= 1000.0, name, 'must be in (0, 1000] Hz')
         require(self.backlog >= 1, 'backlog', 'must be >= 1')
         require(0 <= self.nice <= 19, 'nice', 'must be in [0, 19]')
 
@@ -144,10 +147,13 @@ class LiveNode(GraphNode):
         if p.nice:
             os.nice(p.nice)
         self.feed = SceneFeed(load_vehicle(),
-                              course_cones() if p.course == 'iso3888' else None, p.scene_hz)
+                              course_cones() if p.course == 'iso3888' else None, p.scene_hz,
+                              p.series_hz)
         self.fox = foxglove.Context()
         defs = message_definitions(list(tp.TYPES.values()))
         self.classes = {t: msg_class(n) for t, n in tp.TYPES.items()}
+        self.cdr = {t: CdrReader(self.classes[t]) for t in (tp.STATE, tp.TRUTH, tp.WHEEL_COMMAND)}
+        """The scene's frequent sources, read straight from their payloads."""
         self.raw = {t: foxglove.Channel(
             self.resolve_topic_name(t), message_encoding='cdr', context=self.fox,
             schema=foxglove.Schema(name=n, encoding='ros2msg', data=defs[n].encode()))
@@ -237,8 +243,12 @@ class LiveNode(GraphNode):
         if not wanted:
             return
         try:
-            msg = (prediction_of_cdr(raw) if topic == tp.MPC_STATUS
-                   else deserialize_message(raw, self.classes[topic]))
+            if topic == tp.MPC_STATUS:
+                msg = prediction_of_cdr(raw)
+            elif topic in self.cdr:
+                msg = self.cdr[topic](raw)
+            else:
+                msg = deserialize_message(raw, self.classes[topic])
         except Exception:   # noqa: BLE001  (a foreign, undecodable payload: relayed, not drawn)
             self.undecodable[topic] += 1
             self.get_logger().warn(f'{topic}: undecodable message, not drawn',

@@ -50,7 +50,9 @@ from arc_tvc_sim.core.scenario import Scenario, load_scenario
 
 SCENE_HZ = 25.0
 """Default rate of the car and the prediction [Hz of simulated time]: every fourth state, every
-second MPC step (a prediction costs about 0.5 ms to decode, docs/live.md)."""
+second MPC step."""
+SERIES_HZ = 50.0
+"""Default rate of the plotted series [Hz of simulated time]: every second tick."""
 
 CAR, PREDICTION, COURSE = scene.CAR_ID, scene.PREDICTION_ID, scene.COURSE_ID
 TRANSFORMS = 'transforms'
@@ -85,17 +87,18 @@ class SceneFeed:
         The car's geometry (axles, track, wheel radius).
     cones : ndarray, shape (n, 2), or None
         The course's cones (:func:`course_of`).
-    scene_hz : float
+    scene_hz, series_hz : float
         The car and the prediction are drawn for the states and MPC steps whose stamps are
-        multiples of ``1 / scene_hz`` (simulation time: the same ones in every run and in the
-        bag); the series take every message.
+        multiples of ``1 / scene_hz``, the series for the messages whose stamps are multiples
+        of ``1 / series_hz`` (simulation time: the same ones in every run and in the bag).
     """
 
     def __init__(self, vehicle: VehicleParams, cones: np.ndarray | None,
-                 scene_hz: float = SCENE_HZ) -> None:
+                 scene_hz: float = SCENE_HZ, series_hz: float = SERIES_HZ) -> None:
         self.geometry = scene.CarGeometry.of(vehicle)
         self.cones = cones
-        self.period_ns = round(1e9 / scene_hz)
+        self.scene_ns = round(1e9 / scene_hz)
+        self.series_ns = round(1e9 / series_hz)
         self.path: ReferencePath | None = None
         self._tracking: scene.Tracking | None = None
         self.course = scene.course_entity(None, cones, 0)
@@ -105,12 +108,11 @@ class SceneFeed:
 
     def outputs(self, topic: str, stamp_ns: int) -> tuple[str, ...]:
         """What a message of ``topic`` stamped ``stamp_ns`` gives."""
-        if stamp_ns % self.period_ns:
-            if topic == tp.STATE:
-                return ('vehicle',)
-            if topic == tp.MPC_STATUS:
-                return ()
-        return SOURCES.get(topic, ())
+        keys = SOURCES.get(topic, ())
+        if topic in (tp.PATH, tp.TRAJECTORY):
+            return keys
+        scene_due, series_due = not stamp_ns % self.scene_ns, not stamp_ns % self.series_ns
+        return tuple(k for k in keys if (series_due if k in scene.SERIES else scene_due))
 
     def step(self, topic: str, msg, wanted: tuple[str, ...] | None = None
              ) -> list[tuple[str, object]]:
@@ -283,8 +285,9 @@ def scene_file(bag_dir: Path) -> Path:
     return Path(bag_dir).resolve().parent / SCENE_FILE
 
 
-def write_scene(bag_dir: Path, out: Path, scene_hz: float = SCENE_HZ,
-                overwrite: bool = False, scenario: Scenario | None = None) -> dict:
+def write_scene(bag_dir: Path, out: Path, overwrite: bool = False,
+                scenario: Scenario | None = None, scene_hz: float = SCENE_HZ,
+                series_hz: float = SERIES_HZ) -> dict:
     """Write the scene of a recorded run into the MCAP file ``out``.
 
     The bag's messages go through one :class:`SceneFeed` in log-time order, and each output is
@@ -296,7 +299,7 @@ def write_scene(bag_dir: Path, out: Path, scene_hz: float = SCENE_HZ,
     bag_dir, out = Path(bag_dir), Path(out)
     meta = read_metadata(bag_dir).get('custom_data') or {}
     scenario = scenario or load_scenario(meta['scenario'])
-    feed = SceneFeed(load_vehicle(), course_of(scenario.path.type), scene_hz)
+    feed = SceneFeed(load_vehicle(), course_of(scenario.path.type), scene_hz, series_hz)
     context = foxglove.Context()
     counts: Counter = Counter()
     undecodable: Counter = Counter()

@@ -207,7 +207,9 @@ class Tracking:
         self._hint: int | None = None
 
     def project(self, m: Measurement) -> Projection:
-        p = self.path.project(m.x, m.y, m.psi, hint=self._hint)
+        # A car moves well under a metre between two samples: a 10 m window holds the foot
+        # point (project searches the whole path when it falls on the window's edge).
+        p = self.path.project(m.x, m.y, m.psi, hint=self._hint, window=10.0)
         self._hint = p.index
         return p
 
