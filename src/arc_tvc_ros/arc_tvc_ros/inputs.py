@@ -17,6 +17,7 @@ from arc_tvc_core.validate import (
     StampGuard,
     frame_reason,
     measurement_reason,
+    schedule_reason,
 )
 from arc_tvc_ros.convert import measurement, stamp_ns
 from arc_tvc_ros.monitor import StepMonitor, wall
@@ -38,14 +39,21 @@ class Input:
         How far ahead of the node's clock a stamp may be (one period of the topic) [ns].
     now : callable
         The node's clock [ns] for the stamp rule (None: no clock yet, only the order).
+    grid_ns : int, optional
+        Lockstep: the period [ns] the stamps must be whole multiples of (0: any stamp).
+    max_age_ns : int, optional
+        Realtime: the oldest a message may be [ns] by its stamp against the node's clock (0: no
+        limit).
     """
 
     def __init__(self, monitor: StepMonitor, topic: str, frame: str, slack_ns: int,
-                 now: Callable[[], int | None]) -> None:
+                 now: Callable[[], int | None], grid_ns: int = 0, max_age_ns: int = 0) -> None:
+        self.grid_ns = grid_ns
+        self.max_age_ns = max_age_ns
         self.monitor = monitor
         self.topic = topic
         self.frame = frame
-        self.guard = StampGuard(slack_ns)
+        self.guard = StampGuard(slack_ns, max_age_ns)
         self.now = now
         self.wall: float | None = None
         """Wall time [s] of the last accepted message (None: none yet)."""
@@ -58,7 +66,8 @@ class Input:
         """
         stamp = stamp_ns(msg.header)
         reason = (value_reason or frame_reason(msg.header.frame_id, self.frame)
-                  or self.guard.reason(stamp, self.now()))
+                  or self.guard.reason(stamp, self.now())
+                  or (schedule_reason(stamp, self.grid_ns) if self.grid_ns else None))
         if reason:
             self.monitor.reject(self.topic, reason)
             if reason.kind == 'wrong_clock' and not self._told_clock:
@@ -69,6 +78,7 @@ class Input:
             return None
         self.guard.accept(stamp)
         self.wall = wall()
+        self.monitor.fed(self.topic)
         return stamp
 
 
@@ -87,10 +97,14 @@ class StateInput(Input):
         The state period [ns] (the slack of the stamp rule).
     vehicle : VehicleParams
         Actuator limits of the measured steer and camber angles.
+    max_age_ns : int, optional
+        Realtime: the oldest state the controller steps on [ns] (:class:`Input`).
     """
 
-    def __init__(self, node, monitor: StepMonitor, tick_ns: int, vehicle) -> None:
-        super().__init__(monitor, STATE, STATE_FRAME, tick_ns, lambda: sim_now(node))
+    def __init__(self, node, monitor: StepMonitor, tick_ns: int, vehicle,
+                 max_age_ns: int = 0) -> None:
+        super().__init__(monitor, STATE, STATE_FRAME, tick_ns, lambda: sim_now(node),
+                         max_age_ns=max_age_ns)
         self.vehicle = vehicle
 
     def accept(self, msg) -> tuple[int, Measurement] | None:  # noqa: D102 (see the class)

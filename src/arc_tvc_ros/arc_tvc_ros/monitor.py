@@ -7,14 +7,13 @@ from collections.abc import Callable
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock, ClockType
-from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from std_msgs.msg import Header
 
 from arc_tvc_core.stats import LogHistogram
 from arc_tvc_core.validate import Reason, Rejections
 from arc_tvc_msgs.msg import StepTiming
-from arc_tvc_ros.gate import UNKNOWN_NODE
+from arc_tvc_ros.gate import UNKNOWN_NODE, QosMismatches
 from arc_tvc_ros.qos import DEPTH, diagnostics_qos, reliable, timing_qos
 from arc_tvc_ros.topics import DIAGNOSTICS, TIMING
 
@@ -32,13 +31,17 @@ class StepMonitor:
     constant memory (:class:`LogHistogram`: percentiles within 1 %, max exact).
     """
 
-    def __init__(self, node: Node, period_s: float, stamp: Callable[[], object]) -> None:
+    def __init__(self, node: Node, period_s: float, stamp: Callable[[], object],
+                 mismatches: QosMismatches | None = None) -> None:
         self._node = node
         self._name = node.get_name()
         self.period_s = period_s
         self._stamp = stamp
-        self._pub = node.create_publisher(StepTiming, TIMING, timing_qos())
-        self._diag = node.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
+        self.mismatches = mismatches or QosMismatches(node)
+        self._pub = node.create_publisher(StepTiming, TIMING, timing_qos(),
+                                          event_callbacks=self.mismatches.publisher(TIMING))
+        self._diag = node.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos(),
+                                           event_callbacks=self.mismatches.publisher(DIAGNOSTICS))
         self.compute = LogHistogram()
         """Compute time per step [s]."""
         self.deadline_misses: dict[str, int] = {}
@@ -47,13 +50,15 @@ class StepMonitor:
         """Per input, its publishers' node names as last seen (for the stale message)."""
         self._received: set[str] = set()
         self.watchdogs: dict[str, tuple[float, Callable[[], float | None]]] = {}
-        """Per input, (stale limit [s], wall time of its last valid message or None), checked
-        before each 1 Hz /diagnostics: for the nodes that step on arrival, whose steps stop
-        with their input."""
+        """Per input, (stale limit [s], wall time of its last valid message or None): for the
+        nodes that step on arrival, whose steps stop with their input (:meth:`watch`)."""
+        self._watch_timers: dict[str, object] = {}
         self.overruns = 0
         self.latency = LogHistogram()
         """State-to-actuation latency [s] (the plant, realtime): reported when any."""
         self.rejections = Rejections()
+        self.skipped_backlog = 0
+        """Valid messages passed over for a newer one after a stall (GraphNode.newest)."""
         self.extra: Callable[[], list[tuple[str, str]]] | None = None
         """The node's own (key, value) pairs, appended to each /diagnostics."""
         self._step = 0
@@ -90,8 +95,8 @@ class StepMonitor:
         ``latched``: transient local keeping the last message only, for late joiners.
         """
         depth = 1 if latched else depth
-        events = (PublisherEventCallbacks(deadline=self.count_deadline(topic))
-                  if deadline_s > 0.0 else None)
+        events = self.mismatches.publisher(
+            topic, deadline=self.count_deadline(topic) if deadline_s > 0.0 else None)
         create = getattr(self._node, 'create_lifecycle_publisher', self._node.create_publisher)
         return create(cls, topic, reliable(depth, deadline_s, latched), event_callbacks=events)
 
@@ -115,8 +120,9 @@ class StepMonitor:
                     self.deadline_misses[topic] += int((now - last[0]) / deadline_s)
                 last[0] = now
                 inner(msg)
-        return self._node.create_subscription(cls, topic, callback,
-                                              reliable(DEPTH, latched=latched))
+        return self._node.create_subscription(
+            cls, topic, callback, reliable(DEPTH, latched=latched),
+            event_callbacks=self.mismatches.subscription(topic))
 
     def source(self, topic: str) -> str:
         """Node names of the publishers of ``topic``, from the DDS graph; remembered once seen.
@@ -166,14 +172,35 @@ class StepMonitor:
         self._node.get_logger().warn(f'{topic}: message rejected ({reason})',
                                      throttle_duration_sec=1.0)
 
+    def watch(self, topic: str, limit_s: float, received: Callable[[], float | None]) -> None:
+        """Watch an input: stale once ``limit_s`` [s] pass without a valid message.
+
+        A timer restarted by every valid message (:meth:`fed`) fires ``limit_s`` after the last
+        one, so a dead publisher is detected within the limit (3 periods), not at the next
+        1 Hz /diagnostics.
+        """
+        self.watchdogs[topic] = (limit_s, received)
+        self._watch_timers[topic] = self._node.create_timer(
+            limit_s, lambda: self._check(topic), clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def fed(self, topic: str) -> None:
+        """A valid message of ``topic`` came: its watchdog starts over."""
+        timer = self._watch_timers.get(topic)
+        if timer is not None:
+            timer.reset()
+
+    def _check(self, topic: str) -> None:
+        limit, received = self.watchdogs[topic]
+        last = received()
+        age = None if last is None else wall() - last
+        self.set_stale(topic, age is None or age > limit, age)
+
     def _header(self, stamp=None) -> Header:
         return Header(stamp=stamp if stamp is not None else self._stamp(), frame_id='')
 
     def _periodic(self) -> None:
-        for topic, (limit, received) in self.watchdogs.items():
-            last = received()
-            age = None if last is None else wall() - last
-            self.set_stale(topic, age is None or age > limit, age)
+        for topic in self.watchdogs:
+            self._check(topic)
         self.publish_diagnostics()
 
     def publish_diagnostics(self) -> None:
@@ -205,6 +232,8 @@ class StepMonitor:
         values += [(f'stale/{k}', str(v).lower()) for k, v in self.stale.items()]
         values += [(f'source/{k}', v) for k, v in self.sources.items()]
         values += self.rejections.values()
+        if self.skipped_backlog:
+            values.append(('skipped_backlog', f'{self.skipped_backlog}'))
         if self.extra is not None:
             values += self.extra()
         status = DiagnosticStatus(level=level, name=self._name, message=text,
