@@ -163,8 +163,11 @@ def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
     return out
 
 
-def lockstep_live(scenario_name: str, config: str, reps: int = 3) -> dict:
-    """Lockstep wall time [s] of a run alone and with the live view and a client reading all.
+def lockstep_live(scenario_name: str, config: str, reps: int = 3, live: str = 'all') -> dict:
+    """Lockstep wall time [s] of a run alone and with the live view and a client reading.
+
+    The client, in this process, reads every channel (``live`` ``'all'``) or those the
+    Foxglove layout shows (``'layout'``).
 
     The runs alternate (alone, live, alone, ...) so that the machine's load falls on both;
     medians of ``reps`` each, start-up excluded. Returns per case ``wall_s``, all walls and
@@ -182,8 +185,9 @@ def lockstep_live(scenario_name: str, config: str, reps: int = 3) -> dict:
                     params.update(live_parameters(scenario, 'lockstep', 0))
                 with Graph(params, out) as graph:
                     graph.wait_ready()
-                    client = (LiveClient(live_url(out), keep=False).start() if case == 'live'
-                              else None)
+                    wanted = None if live == 'all' else layout_topics().__contains__
+                    client = (LiveClient(live_url(out), wanted=wanted, keep=False).start()
+                              if case == 'live' else None)
                     walls[case].append(graph.run())
                     if client is not None:
                         time.sleep(0.5)

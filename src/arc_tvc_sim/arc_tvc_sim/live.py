@@ -46,9 +46,9 @@ from arc_tvc_sim.scene import (
     CAR,
     CHANNELS,
     COURSE,
+    LIVE_SERIES_HZ,
     PREDICTION,
     SCENE_HZ,
-    SERIES_HZ,
     SOURCES,
     SceneChannels,
     SceneFeed,
@@ -70,7 +70,8 @@ class LiveParams(NodeParams):
                     'iso3888')
     scene_hz: float = d('rate of the car and the prediction in the scene and the markers [Hz of '
                         'simulated time]', SCENE_HZ)
-    series_hz: float = d('rate of the plotted series [Hz of simulated time]', SERIES_HZ)
+    series_hz: float = d('rate of the plotted series [Hz of simulated time]',
+                         LIVE_SERIES_HZ)
     backlog: int = d('messages the server keeps per client; a client that falls behind loses '
                      'the oldest', 1024)
     markers: bool = d('publish the scene as rviz markers on viz/scene and viz/course', True)

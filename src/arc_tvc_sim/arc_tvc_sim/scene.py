@@ -52,7 +52,12 @@ SCENE_HZ = 25.0
 """Default rate of the car and the prediction [Hz of simulated time]: every fourth state, every
 second MPC step."""
 SERIES_HZ = 50.0
-"""Default rate of the plotted series [Hz of simulated time]: every second tick."""
+"""Default rate of the plotted series in a scene file [Hz of simulated time]: every second
+tick."""
+LIVE_SERIES_HZ = 25.0
+"""Default rate of the plotted series in the live view [Hz of simulated time]: every fourth
+tick: at 50 Hz, logging the series took a sixth of the live view's time and the live view more
+than its 10 % of one core (docs/live.md, "Speed")."""
 
 CAR, PREDICTION, COURSE = scene.CAR_ID, scene.PREDICTION_ID, scene.COURSE_ID
 TRANSFORMS = 'transforms'
