@@ -1,9 +1,9 @@
 """The only conversions between messages and the core types (nodes, recorder, bag reader, replay).
 
-Every function takes or returns the core types of ``arc_tvc_core`` and the controllers' result
-types; the messages' fields carry the same names (docs/interfaces.md). The readers accept any
-object with the message's attributes, so a message decoded from a bag (rosbags) converts like
-one received from DDS.
+Every function takes or returns the core types of ``arc_tvc_core``, the controllers' result
+types and the scene's entities (``arc_tvc_sim.core.scene``); the messages' fields carry the
+same names (docs/interfaces.md). The readers accept any object with the message's attributes,
+so a message decoded from a bag (rosbags) converts like one received from DDS.
 """
 
 from __future__ import annotations
@@ -11,13 +11,15 @@ from __future__ import annotations
 import math
 import struct
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import PoseStamped, TransformStamped
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped
 from nav_msgs.msg import Odometry, Path
-from std_msgs.msg import Header
+from std_msgs.msg import ColorRGBA, Header
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker, MarkerArray
 
 from arc_tvc_core.measurement import Measurement, PlantTruth
 from arc_tvc_core.path import ReferencePath
@@ -193,6 +195,128 @@ def mpc_status_message(result, config: str, ns: int, path: Path) -> MpcStatus:
                      e_psi=result.e_psi, predicted_path=path,
                      predicted_beta=result.predicted[:, 2].tolist(),
                      predicted_r=result.predicted[:, 3].tolist())
+
+
+def _aligned(offset: int, size: int) -> int:
+    return offset + (-offset) % size
+
+
+def _cdr_string(data: memoryview, offset: int) -> tuple[int, str]:
+    offset = _aligned(offset, 4)
+    n = int.from_bytes(data[offset:offset + 4], 'little')
+    if n < 1 or offset + 4 + n > len(data):
+        raise ValueError('bad string length')
+    return offset + 4 + n, bytes(data[offset + 4:offset + 3 + n]).decode()
+
+
+_CDR_PRIMITIVES = {'double': 'd', 'float': 'f', 'int8': 'b', 'uint8': 'B', 'int16': 'h',
+                   'uint16': 'H', 'int32': 'i', 'uint32': 'I', 'int64': 'q', 'uint64': 'Q',
+                   'boolean': '?', 'octet': 'B', 'char': 'B', 'byte': 'B'}
+
+
+class CdrReader:
+    """Serialized messages of one type into namespaces of the same fields, read from the CDR.
+
+    For types whose fields are a ``std_msgs/Header``, then primitives, fixed arrays of
+    primitives and strings (the state, the truth, the commands), and for readers that only
+    look (the live view): ``rclpy.serialization.deserialize_message`` runs the message class's
+    Python field setters, several times the cost of one ``struct`` call per run of fixed-size
+    fields. The CDR is read as Fast DDS writes it (little endian, alignment from the end of the
+    4-byte encapsulation header); arrays come as tuples. Raises ValueError for a type it cannot
+    read, and for a payload that is not little-endian CDR or is too short.
+    """
+
+    def __init__(self, cls: type) -> None:
+        fields = list(cls.get_fields_and_field_types().items())
+        if not fields or fields[0][1] != 'std_msgs/Header':
+            raise ValueError(f'{cls.__name__}: its first field is not a std_msgs/Header')
+        self._runs: list = []   # a string field's name, or a run of fixed-size fields
+        for name, kind in fields[1:]:
+            base, _, count = kind.partition('[')
+            if kind == 'string':
+                self._runs.append(name)
+                continue
+            if base not in _CDR_PRIMITIVES or (count and not count[:-1].isdigit()):
+                raise ValueError(f'{cls.__name__}.{name}: {kind} is not read')
+            field = (name, _CDR_PRIMITIVES[base], int(count[:-1]) if count else 0)
+            if not self._runs or isinstance(self._runs[-1], str):
+                self._runs.append([])
+            self._runs[-1].append(field)
+        self._formats: dict[tuple[int, int], tuple[struct.Struct, int]] = {}
+
+    def _format(self, run: int, residue: int) -> tuple[struct.Struct, int]:
+        """The struct of run ``run`` starting at ``residue`` mod 8, and its size [bytes]."""
+        key = (run, residue)
+        if key not in self._formats:
+            position, parts = residue, ['<']
+            for _, code, count in self._runs[run]:
+                size = struct.calcsize(code)
+                pad = (-position) % size
+                parts.append(f'{pad}x{max(count, 1)}{code}')
+                position += pad + size * max(count, 1)
+            self._formats[key] = (struct.Struct(''.join(parts)), position - residue)
+        return self._formats[key]
+
+    def __call__(self, raw: bytes) -> SimpleNamespace:
+        if len(raw) < 12 or raw[1] != 1:
+            raise ValueError('not a little-endian CDR payload')
+        data = memoryview(raw)[4:]
+        try:
+            sec, nanosec = struct.unpack_from('<iI', data, 0)
+            offset, frame_id = _cdr_string(data, 8)
+            out = SimpleNamespace(header=SimpleNamespace(
+                stamp=SimpleNamespace(sec=sec, nanosec=nanosec), frame_id=frame_id))
+            for i, run in enumerate(self._runs):
+                if isinstance(run, str):
+                    offset, value = _cdr_string(data, offset)
+                    setattr(out, run, value)
+                    continue
+                fmt, size = self._format(i, offset % 8)
+                values = fmt.unpack_from(data, offset)
+                offset += size
+                j = 0
+                for name, _, count in run:
+                    setattr(out, name, tuple(values[j:j + count]) if count else values[j])
+                    j += max(count, 1)
+        except (struct.error, ValueError) as exc:
+            raise ValueError(f'truncated payload ({exc})') from exc
+        return out
+
+
+def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
+    """Stamp [ns] and predicted positions (n, 2) [m] of a serialized ``MpcStatus``.
+
+    Read from the CDR as Fast DDS writes it (little endian, alignment from the end of the
+    4-byte encapsulation header), field by field of MpcStatus.msg; the rest is skipped.
+    ``rclpy.serialization.deserialize_message`` builds five objects per predicted pose (about
+    0.4 ms a message), which the live view cannot afford at the MPC's rate. Raises ValueError
+    for a payload that is not little-endian CDR or is too short.
+    """
+    if len(raw) < 12 or raw[1] != 1:
+        raise ValueError('MpcStatus: not a little-endian CDR payload')
+    data = memoryview(raw)[4:]
+
+    def skip_string(offset: int) -> int:
+        return _cdr_string(data, offset)[0]
+
+    try:
+        sec, nanosec = struct.unpack_from('<iI', data, 0)
+        offset = skip_string(8)                         # header.frame_id
+        offset = skip_string(skip_string(offset))       # config, solver_status
+        offset = _aligned(offset + 2, 4) + 4            # solved, fallback; iterations
+        offset = _aligned(offset, 8) + 5 * 8            # solve_time ... e_psi
+        offset = skip_string(_aligned(offset, 4) + 8)   # predicted_path.header
+        offset = _aligned(offset, 4)
+        (n,) = struct.unpack_from('<I', data, offset)
+        offset += 4
+        xy = np.empty((n, 2))
+        for i in range(n):                              # PoseStamped: header, position, ...
+            offset = _aligned(skip_string(_aligned(offset, 4) + 8), 8)
+            xy[i] = struct.unpack_from('<2d', data, offset)
+            offset += 7 * 8
+    except (struct.error, ValueError) as exc:
+        raise ValueError(f'MpcStatus: truncated payload ({exc})') from exc
+    return sec * _NS + nanosec, xy
 
 
 # --- paths ------------------------------------------------------------------------------------
@@ -395,3 +519,48 @@ def lower_level(wheel, compute_time: float) -> LowerLevel:
                       stability_index=wheel.stability_index, mz_achieved=wheel.mz_achieved,
                       saturated=np.array(wheel.saturated, dtype=bool), fallback=wheel.fallback,
                       equality_relaxed=wheel.equality_relaxed, solve_time=compute_time)
+
+
+# --- the scene (rviz) -------------------------------------------------------------------------
+
+MARKER_TYPES = {'box': Marker.CUBE, 'cylinder': Marker.CYLINDER, 'cone': Marker.CYLINDER}
+"""Marker type of each scene shape: rviz has no cone, a cone is drawn as its cylinder."""
+
+
+def _color(rgba) -> ColorRGBA:
+    r, g, b, a = (float(c) for c in rgba)
+    return ColorRGBA(r=r, g=g, b=b, a=a)
+
+
+def marker_array(entities) -> MarkerArray:
+    """``visualization_msgs/MarkerArray`` of scene entities (``arc_tvc_sim.core.scene.Entity``).
+
+    One marker per primitive, in ``map``, namespace the entity's id, ids counted in the entity's
+    order (solids, then lines), so that each new entity replaces the markers of the last one.
+    """
+    out = MarkerArray()
+    for entity in entities:
+        head = header(entity.stamp_ns, STATE_FRAME)
+        k = 0
+        for solids in entity.solids:
+            kind, color = MARKER_TYPES[solids.shape], _color(solids.color)
+            for p, q, s in zip(solids.position.tolist(), solids.orientation.tolist(),
+                               solids.size.tolist()):
+                marker = Marker(header=head, ns=entity.id, id=k, type=kind, action=Marker.ADD,
+                                color=color)
+                pose = marker.pose
+                pose.position.x, pose.position.y, pose.position.z = p
+                o = pose.orientation
+                o.x, o.y, o.z, o.w = q
+                marker.scale.x, marker.scale.y, marker.scale.z = s
+                out.markers.append(marker)
+                k += 1
+        for line in entity.lines:
+            marker = Marker(header=head, ns=entity.id, id=k, type=Marker.LINE_STRIP,
+                            action=Marker.ADD, color=_color(line.color))
+            marker.pose.orientation.w = 1.0
+            marker.scale.x = float(line.width)
+            marker.points = [Point(x=x, y=y, z=z) for x, y, z in line.points.tolist()]
+            out.markers.append(marker)
+            k += 1
+    return out
