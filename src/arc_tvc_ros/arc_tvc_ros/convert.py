@@ -201,9 +201,10 @@ def _aligned(offset: int, size: int) -> int:
     return offset + (-offset) % size
 
 
-def _cdr_string(data: memoryview, offset: int) -> tuple[int, str]:
+def _cdr_string(data: memoryview, offset: int, byteorder: str = 'little') -> tuple[int, str]:
+    """(the offset after it, the string) of the CDR string at ``offset`` (aligned to 4)."""
     offset = _aligned(offset, 4)
-    n = int.from_bytes(data[offset:offset + 4], 'little')
+    n = int.from_bytes(data[offset:offset + 4], byteorder)
     if n < 1 or offset + 4 + n > len(data):
         raise ValueError('bad string length')
     return offset + 4 + n, bytes(data[offset + 4:offset + 3 + n]).decode()
@@ -422,21 +423,19 @@ def _path_cdr(raw: bytes, trajectory: bool
     body = memoryview(raw)[4:]
     size = len(body)
 
-    def string_end(at: int) -> int:             # at: aligned to 4
-        (n,) = u32.unpack_from(body, at)
-        if n == 0 or at + 4 + n > size:
-            raise ValueError('a string runs past the end')
-        return at + 4 + n
+    byteorder = 'little' if end == '<' else 'big'
 
-    at = string_end(8)                          # after header.stamp (8 bytes), frame_id
-    frame = bytes(body[12:at - 1]).decode()
-    at = -(-at // 4) * 4
+    def string_end(at: int) -> int:
+        return _cdr_string(body, at, byteorder)[0]
+
+    at, frame = _cdr_string(body, 8, byteorder)   # after header.stamp (8 bytes)
+    at = _aligned(at, 4)
     (count,) = u32.unpack_from(body, at)
     at += 4
     if count * (88 if trajectory else 64) > size:
         raise ValueError(f'{count} elements cannot fit in {size} bytes')
     if trajectory:
-        pose = -(-(at + 8) // 8) * 8            # after time_from_start, aligned to 8
+        pose = _aligned(at + 8, 8)            # after time_from_start, aligned to 8
         if count and pose + 88 * (count - 1) + 80 > size:
             raise ValueError(f'{count} points run past the end')
 
@@ -448,7 +447,7 @@ def _path_cdr(raw: bytes, trajectory: bool
     y = np.empty(count)
     i = 0
     while i < count:
-        at = -(-string_end(at + 8) // 8) * 8    # header, then the pose aligned to 8
+        at = _aligned(string_end(at + 8), 8)    # header, then the pose aligned to 8
         x[i], y[i] = xy.unpack_from(body, at)
         at += 56
         i += 1
@@ -456,7 +455,7 @@ def _path_cdr(raw: bytes, trajectory: bool
             # From the second pose on each starts aligned to 8: if every frame_id has the
             # second one's length (the rule), the poses lie at one stride: read them at once.
             (length,) = u32.unpack_from(body, at + 8)
-            offset = -(-(12 + length) // 8) * 8     # of the pose in its PoseStamped
+            offset = _aligned(12 + length, 8)     # of the pose in its PoseStamped
             stride = offset + 56
             n = count - 1
             if length and at + stride * n <= size and np.all(
