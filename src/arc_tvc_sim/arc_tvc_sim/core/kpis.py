@@ -11,6 +11,9 @@ format of :mod:`arc_tvc_sim.core.log`. Definitions (docs/reproduction.md):
   the vehicle file. The commands are the plant's input as it took them (the log's command
   columns: its truth).
 - ``spin_out``: |beta| > 15 deg or |e_psi| > 45 deg at any time of the run.
+- ``beta_run_max_deg``: max |beta| over the whole run; ``beta_bound_deg``: the sideslip bound
+  of the stable envelope, eq. 27 (``arc_tvc_core.limits.beta_max``) at the lowest friction of
+  the scenario's road.
 - ``cones_hit``: ISO 3888-1 cones touched by the vehicle footprint; ``gates_passed``: gated
   sections (of 3) the footprint stayed inside (:mod:`.iso3888`); both None (null) on paths
   other than the DLC.
@@ -20,6 +23,9 @@ format of :mod:`arc_tvc_sim.core.log`. Definitions (docs/reproduction.md):
   recorded messages per topic that do not decode, ``data_gaps``: per topic, the stretches of
   recorded data missing (:mod:`.gaps`); all {} here (the in-process harness has no messages; a
   bag fills them, docs/faults.md).
+
+:func:`verdict` judges a run by these KPIs: stable (no spin-out, sideslip within its bound) and
+course passed (no ISO 3888-1 cone, every gate), with the reasons it failed.
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
+from arc_tvc_core.limits import beta_max
 from arc_tvc_core.path import ReferencePath
 from arc_tvc_core.vehicle import G, VehicleParams
 from arc_tvc_sim.core.iso3888 import Footprint, cones_hit, gates_passed
@@ -203,6 +210,8 @@ def compute_kpis(log: dict[str, np.ndarray], scenario: Scenario, config: str,
         'e_psi_max_rad': abs_max(e_psi[w]),
         'a_y_max_g': abs_max(log['ay'][w]) / G,
         'beta_max_deg': math.degrees(abs_max(log['beta'][w])),
+        'beta_run_max_deg': math.degrees(abs_max(log['beta'])),
+        'beta_bound_deg': math.degrees(beta_max(lowest_mu(scenario))),
         'delta_f_max_deg': math.degrees(abs_max(log['delta_f'][w])),
         'control_effort': control_effort(log['delta_f_cmd'][w], log['gamma_r_cmd'][w],
                                          log['torque_cmd'][w], dt, vehicle.delta_max,
@@ -232,6 +241,60 @@ def compute_kpis(log: dict[str, np.ndarray], scenario: Scenario, config: str,
         'mode_share_pct': {str(m): float(100.0 * np.mean(log['mode'] == m)) for m in (1, 2, 3)},
         'duration_s': float(log['t'][-1] + dt) if len(log['t']) else 0.0,
     }
+
+
+def lowest_mu(scenario: Scenario) -> float:
+    """The lowest road friction of ``scenario`` [-]: its ``mu``, a mu step, a split section."""
+    mus = [scenario.mu]
+    if scenario.faults.mu_step is not None:
+        mus.append(scenario.faults.mu_step.mu)
+    if scenario.faults.split_mu is not None:
+        mus += [scenario.faults.split_mu.mu_left, scenario.faults.split_mu.mu_right]
+    return min(mus)
+
+
+REASONS = ('spin_out', 'sideslip', 'solver_fallback', 'cones', 'gates')
+"""Why a run fails :func:`verdict`, most severe first (a sweep adds ``crashed``)."""
+
+
+def verdict(kpis: dict, *, sideslip_bound_deg: float | None = None, max_cones: int = 0,
+            solver_fallback_fails: bool = True) -> dict:
+    """Pass flags of a run from its KPIs, and every reason it failed.
+
+    Parameters
+    ----------
+    kpis : dict
+        KPIs of the run (:func:`compute_kpis`).
+    sideslip_bound_deg : float, optional
+        Largest |beta| over the whole run of a stable run [deg]; default the KPI
+        ``beta_bound_deg`` (eq. 27 at the road's lowest friction).
+    max_cones : int
+        Cones a run may touch and still pass the course (ISO 3888-1: none).
+    solver_fallback_fails : bool
+        A run in which the MPC's or the allocator's QP failed (its fallback used) is neither
+        stable nor course passed: its outcome depended on a degraded controller.
+
+    Returns
+    -------
+    dict
+        ``stable``: no spin-out (or a non-finite state) and |beta| within the bound;
+        ``course_passed``: at most ``max_cones`` cones and every gate (a path other than the
+        DLC has no course: False, reason ``cones``); ``passed``: both; ``reasons``: the names
+        of :data:`REASONS` that apply, most severe first; ``reason``: the first, or ``''``.
+    """
+    bound = kpis['beta_bound_deg'] if sideslip_bound_deg is None else sideslip_bound_deg
+    failed = {
+        'spin_out': bool(kpis['spin_out']) or not kpis['finite'],
+        'sideslip': not kpis['beta_run_max_deg'] <= bound,
+        'solver_fallback': solver_fallback_fails and any(kpis['solver_failures'].values()),
+        'cones': kpis['cones_hit'] is None or kpis['cones_hit'] > max_cones,
+        'gates': kpis['gates_passed'] is None or kpis['gates_passed'] < 3,
+    }
+    reasons = [r for r in REASONS if failed[r]]
+    stable = not (failed['spin_out'] or failed['sideslip'] or failed['solver_fallback'])
+    course = not (failed['cones'] or failed['gates'] or failed['solver_fallback'])
+    return {'stable': stable, 'course_passed': course, 'passed': stable and course,
+            'reasons': reasons, 'reason': reasons[0] if reasons else ''}
 
 
 def merge_recorded(kpis: dict, recorded: dict) -> dict:
