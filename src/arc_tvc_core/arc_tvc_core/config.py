@@ -190,6 +190,12 @@ def _convert(value: Any, hint: Any, source: str, key: str) -> Any:
             raise ConfigError(source, key, f'expected {len(args)} values, got {len(value)}')
         return tuple(_convert(v, a, source, f'{key}[{i}]') for i, (v, a) in
                      enumerate(zip(value, args)))
+    if origin is dict:
+        key_hint, value_hint = typing.get_args(hint)
+        if not isinstance(value, dict):
+            raise ConfigError(source, key, f'expected a mapping, got {_short(value)}')
+        return {_convert(k, key_hint, source, f'{key}.{k}'):
+                _convert(v, value_hint, source, f'{key}.{k}') for k, v in value.items()}
     if origin is typing.Literal:
         choices = typing.get_args(hint)
         if value not in choices:
