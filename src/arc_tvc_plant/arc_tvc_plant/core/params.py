@@ -19,7 +19,7 @@ import numpy as np
 from arc_tvc_core.config import from_mapping, read_yaml, require
 from arc_tvc_core.vehicle import G, VehicleParams, load_vehicle
 from arc_tvc_plant.core import kernels as k
-from arc_tvc_plant.core.tire import TireParams, load_tire, pack_tire
+from arc_tvc_plant.core.tire import TireFile, TireParams, axle_tire, load_tire_file, pack_tire
 
 
 @dataclass(frozen=True)
@@ -149,10 +149,19 @@ def load_plant_params(path: str | Path | None = None, *,
     """
     path = Path(path or default_plant_file())
     data = from_mapping(PlantFile, read_yaml(path), str(path))
-    vehicle = load_vehicle(vehicle_path)
-    params = PlantParams(vehicle, load_tire(tire_path, axle='front'),
-                         load_tire(tire_path, axle='rear'), data.chassis, data.actuators,
-                         data.slip_limiter)
+    return make_plant_params(data, load_vehicle(vehicle_path), load_tire_file(tire_path))
+
+
+def make_plant_params(data: PlantFile, vehicle: VehicleParams, tire: TireFile) -> PlantParams:
+    """:class:`PlantParams` from the contents of the three files, checked together.
+
+    Raises
+    ------
+    ConfigError
+        The roll stiffness does not hold the sprung mass (``chassis.K_phi``).
+    """
+    params = PlantParams(vehicle, axle_tire(tire, 'front'), axle_tire(tire, 'rear'),
+                         data.chassis, data.actuators, data.slip_limiter)
     require(params.chassis.K_phi > vehicle.m_sprung * G * params.h_s, 'chassis.K_phi',
             'must exceed m_s g h_s (roll would be unstable)')
     return params

@@ -253,9 +253,13 @@ def load_tire(path: str | Path | None = None, *,
     axle : {'front', 'rear'}
         Which axle's calibration to apply (required: the two differ, see module docstring).
     """
+    return axle_tire(load_tire_file(path), axle)
+
+
+def axle_tire(data: TireFile, axle: Literal['front', 'rear']) -> TireParams:
+    """The tire of one axle of a tire file's contents (its coefficients, that axle's scaling)."""
     if axle not in ('front', 'rear'):
         raise ValueError(f"axle: expected 'front' or 'rear', got {axle!r}")
-    data = load_tire_file(path)
     scaling = data.scaling_front if axle == 'front' else data.scaling_rear
     return TireParams(data.coefficients, scaling, axle, data.source, data.A_mu)
 

@@ -32,6 +32,7 @@ from arc_tvc_core.configs import GAMMA_R, check_config, torque_vectoring
 from arc_tvc_core.faults import FaultManager
 from arc_tvc_core.path import ReferencePath, dlc_path, read_path_csv
 from arc_tvc_core.schedule import Schedule
+from arc_tvc_core.vehicle import VehicleParams
 from arc_tvc_mpc.core.mpc import LinearMpc, MpcResult
 from arc_tvc_mpc.core.params import MpcParams, load_mpc_params
 from arc_tvc_plant.core.params import PlantParams, load_plant_params
@@ -106,12 +107,19 @@ def check_scenario(scenario: Scenario) -> None:
 
 def build_stack(scenario: Scenario, config: str, *, plant_params: PlantParams | None = None,
                 mpc_params: MpcParams | None = None,
-                allocator_params: AllocatorParams | None = None) -> Stack:
-    """Build plant, MPC and allocator for ``scenario`` and ``config`` (shipped defaults)."""
+                allocator_params: AllocatorParams | None = None,
+                controller_vehicle: VehicleParams | None = None) -> Stack:
+    """Build plant, MPC and allocator for ``scenario`` and ``config`` (shipped defaults).
+
+    ``controller_vehicle``: the vehicle data the MPC and the allocator are given, when it is not
+    the plant's (a model error: e.g. the true mass or yaw inertia off the nominal one); default
+    ``plant_params.vehicle``. The scenario's actuator limits apply to both.
+    """
     check_config(config)
     plant_params = plant_params or load_plant_params()
-    vehicle = scenario.vehicle(plant_params.vehicle)
-    plant_params = dataclasses.replace(plant_params, vehicle=vehicle)
+    plant_params = dataclasses.replace(plant_params,
+                                       vehicle=scenario.vehicle(plant_params.vehicle))
+    vehicle = scenario.vehicle(controller_vehicle or plant_params.vehicle)
     mpc_params = dataclasses.replace(mpc_params or load_mpc_params(),
                                      Ts=1.0 / scenario.rates.mpc_hz)
     path = reference_path(scenario)
