@@ -21,8 +21,12 @@ PACKAGES = ('arc_tvc_core', 'arc_tvc_ros', 'arc_tvc_plant', 'arc_tvc_mpc', 'arc_
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'numba': 'python3-numba', 'osqp': 'python3-osqp', 'daqp': 'python3-daqp',
           'matplotlib': 'python3-matplotlib', 'rosbags': 'python3-rosbags',
-          'mcap': 'python3-mcap', 'clarabel': 'python3-clarabel'}
+          'mcap': 'python3-mcap', 'clarabel': 'python3-clarabel', 'joblib': 'python3-joblib'}
 """Third-party Python modules -> their rosdep keys (ROS packages keep their own names)."""
+
+OPTIONAL = {'arc_tvc_sim': {'ray', 'pyarrow'}}
+"""Optional extras a package uses where installed (requirements/extras/, docs/envelope.md):
+imported only inside the functions that need them, never listed in package.xml."""
 
 LOADED_BY_NAME = {'arc_tvc_sim': {'arc_tvc_msgs', 'nav_msgs', 'diagnostic_msgs'}}
 """Runtime dependencies no import statement names: the recorder and replay load the message
@@ -48,8 +52,33 @@ def exec_depends(package: str) -> set[str]:
 
 @pytest.mark.parametrize('package', PACKAGES)
 def test_every_package_xml_lists_exactly_what_the_package_imports(package):
-    wanted = {ROSDEP.get(m, m) for m in imports(package)} | LOADED_BY_NAME.get(package, set())
+    needed = imports(package) - OPTIONAL.get(package, set())
+    wanted = {ROSDEP.get(m, m) for m in needed} | LOADED_BY_NAME.get(package, set())
     assert wanted == exec_depends(package)
+
+
+def module_level_imports(package: str) -> set[str]:
+    """Top-level modules imported at module level (not inside a function) of a package."""
+    out = set()
+    for file in (ROOT / 'src' / package / package).rglob('*.py'):
+        tree = ast.parse(file.read_text())
+        nested = {id(n) for f in ast.walk(tree)
+                  if isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef))
+                  for n in ast.walk(f)}
+        for node in ast.walk(tree):
+            if id(node) in nested:
+                continue
+            if isinstance(node, ast.Import):
+                out |= {alias.name.split('.')[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                out.add(node.module.split('.')[0])
+    return out
+
+
+@pytest.mark.parametrize('package', sorted(OPTIONAL))
+def test_optional_extras_are_imported_only_where_they_are_used(package):
+    assert OPTIONAL[package] <= imports(package), 'an optional extra no longer used'
+    assert not OPTIONAL[package] & module_level_imports(package)
 
 
 def test_no_controller_package_depends_on_the_simulator():

@@ -26,6 +26,7 @@
   <exec_depend>python3-rosbags</exec_depend>
   <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-clarabel</exec_depend>
+  <exec_depend>python3-joblib</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
