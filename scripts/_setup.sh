@@ -89,7 +89,8 @@ _arc_extras() {
   # nothing and a venv made without it is not rebuilt; the stack's pins constrain them too.
   local mode="$1" name req stamp log
   local pip=("$ARC_VENV/bin/python" -m pip install --disable-pip-version-check)
-  for name in ${ARC_WITH//,/ }; do
+  local extras="${ARC_WITH:-}"
+  for name in ${extras//,/ }; do
     req="$ARC_ROOT/requirements/extras/$name.txt"
     [ -f "$req" ] || _arc_die "ARC_WITH=$name: no requirements/extras/$name.txt (known: $(
       cd "$ARC_ROOT/requirements/extras" && ls -- *.txt | grep -v -- -constraints |

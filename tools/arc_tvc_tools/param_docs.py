@@ -85,6 +85,10 @@ FILES = (
                    '`arc_tvc_sim/data/scenarios/` (below); `arc_tvc_sim.graph.node_parameters` '
                    'turns one into the node parameters of a graph run. Faults: '
                    'docs/faults.md.'),
+    FileSpec('Sweep specs', 'arc_tvc_sim.core.sweep', 'SweepSpec',
+             intro='Read by `scripts/sweep` (`load_spec`), shipped under '
+                   '`arc_tvc_sim/data/sweeps/`; the keys of `grid` and '
+                   '`monte_carlo.perturb` and the envelope search: docs/envelope.md.'),
 )
 
 
@@ -198,6 +202,10 @@ def _nested(hint: Any) -> tuple[type | None, str]:
         args = typing.get_args(hint)
         if len(args) == 2 and args[1] is Ellipsis and dataclasses.is_dataclass(args[0]):
             return args[0], 'many'
+    if origin is dict:
+        args = typing.get_args(hint)
+        if len(args) == 2 and dataclasses.is_dataclass(args[1]):
+            return args[1], 'mapping'
     return None, ''
 
 
@@ -237,11 +245,11 @@ def dataclass_rows(cls: type, defaults: Any = MISSING, shipped: Any = MISSING,
         if nested is None:
             yield Row('.'.join(key), default, _lookup(shipped, key), description)
             continue
-        if kind == 'many':
+        if kind in ('many', 'mapping'):
             yield Row('.'.join(key), default, _lookup(shipped, key),
                       description or first_line(nested.__doc__))
-            yield from dataclass_rows(nested, MISSING, MISSING, comments,
-                                      key[:-1] + (f'{f.name}[]',))
+            inner = f'{f.name}[]' if kind == 'many' else f'{f.name}.<key>'
+            yield from dataclass_rows(nested, MISSING, MISSING, comments, key[:-1] + (inner,))
         elif kind == 'optional':
             yield Row('.'.join(key), default, _lookup(shipped, key),
                       description or first_line(nested.__doc__))
@@ -367,7 +375,7 @@ def render() -> str:
         out.append('')
     out.append('## Parameter files\n')
     out.append('Keys are dotted paths into the YAML file; `a[].b` is key `b` of each entry of '
-               'the list `a`.\n')
+               'the list `a`, `a.<key>.b` key `b` of each entry of the mapping `a`.\n')
     for spec in FILES:
         rows, path = file_rows(spec)
         where = f'`{_package_path(spec.module, path)}`, ' if path else ''
@@ -379,7 +387,28 @@ def render() -> str:
     out.append('### Shipped scenarios (`arc_tvc_sim/data/scenarios/*.yaml`)\n')
     out += scenario_table()
     out.append('')
+    out.append('### Shipped sweep specs (`arc_tvc_sim/data/sweeps/*.yaml`)\n')
+    out += sweep_table()
+    out.append('')
     return '\n'.join(out)
+
+
+def sweep_table() -> list[str]:
+    from arc_tvc_core.config import from_mapping
+    from arc_tvc_sim.core.sweep import SweepSpec, sweep_dir
+
+    lines = ['| name | base | configs | grid | samples | envelope | description |',
+             '| --- | --- | --- | --- | --- | --- | --- |']
+    for path in sorted(sweep_dir().glob('*.yaml')):
+        spec = from_mapping(SweepSpec, read_yaml(path), str(path))
+        grid = ', '.join(f'{k} ({len(v) if isinstance(v, list) else len(v["factor"])})'
+                         for k, v in spec.grid.items()) or '-'
+        env = spec.envelope
+        env = (f'{fmt(env.speed_kmh)} km/h every {fmt(env.step_kmh)}, to '
+               f'{fmt(env.resolution_kmh)}' if env else '-')
+        lines.append(f'| `{spec.name}` | `{spec.base}` | {len(spec.configs)} | {grid} | '
+                     f'{spec.monte_carlo.samples} | {env} | {cell(spec.description)} |')
+    return lines
 
 
 def undocumented() -> list[str]:

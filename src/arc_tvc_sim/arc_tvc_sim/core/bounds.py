@@ -9,6 +9,8 @@ envelope overlay of docs/envelope.md).
 
 from __future__ import annotations
 
+import functools
+
 import clarabel
 import numpy as np
 import scipy.sparse as sp
@@ -134,6 +136,7 @@ def course_margin(speed_kmh: float, a_max_g: float, footprint: Footprint | None 
     return float(sol.x[-1])
 
 
+@functools.lru_cache(maxsize=256)
 def course_speed_bound(mu: float, footprint: Footprint | None = None,
                        resolution_kmh: float = 0.1) -> float:
     """Highest speed [km/h] at which any car with ``|a_y| <= mu g`` can pass the ISO course.

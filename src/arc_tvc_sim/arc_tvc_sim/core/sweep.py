@@ -46,6 +46,7 @@ import time
 import traceback
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -513,6 +514,23 @@ class Sweep:
         phase = 'coarse' if env is not None else 'grid'
         return [self.make_case(c, p, s, phase, v) for p in self.grid_points()
                 for v in speeds for s in self.samples() for c in self.spec.configs]
+
+
+def sweep_dir() -> Path:
+    """Directory of the shipped sweep specs."""
+    return Path(str(resources.files('arc_tvc_sim') / 'data' / 'sweeps'))
+
+
+def spec_file(name_or_path: str | Path) -> Path:
+    """A shipped spec by name, or any spec file by path (ConfigError for an unknown name)."""
+    path = Path(name_or_path)
+    if path.suffix or path.exists():
+        return path
+    shipped = sweep_dir() / f'{name_or_path}.yaml'
+    if not shipped.is_file():
+        known = ', '.join(sorted(p.stem for p in sweep_dir().glob('*.yaml')))
+        raise ConfigError(str(name_or_path), '<spec>', f'unknown sweep spec (shipped: {known})')
+    return shipped
 
 
 def _check_grid(grid: dict[str, Any], source: str) -> None:

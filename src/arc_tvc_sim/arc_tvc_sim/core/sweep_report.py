@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import csv
+import math
 import platform
 from collections import Counter
 from importlib import metadata
@@ -148,7 +149,8 @@ def envelope_markdown(env: list[dict]) -> str:
                                                 'v_max_fail_kmh', 'v_contiguous_kmh',
                                                 'v_contiguous_fail_kmh', 'monotonic',
                                                 'pattern', 'speeds_kmh', 'sample')
-                and len({_fmt(r.get(k)) for r in sub}) > 1] or ['mu']
+                and len({_fmt(r.get(k)) for r in sub}) > 1
+                and not (k == 'mu_estimate' and all(r[k] == r['mu'] for r in sub))] or ['mu']
         if any(r['sample'] >= 0 for r in sub):
             keys = ['sample', *keys]
         lines += [f'**{CRITERION_LABELS[criterion]}**: highest speed [km/h] that passes, with '
@@ -190,53 +192,66 @@ def figure_pass_map(rows: list[dict], path: Path, title: str) -> Path | None:
     if len(speeds) < 2 and len(mus) < 2:
         return None
     configs = [c for c in CONFIGS if any(r['config'] == c for r in nominal)]
-    fig, axes = plt.subplots(1, len(configs), figsize=(4.2 * len(configs), 4.0), sharey=True,
-                             squeeze=False)
+    ncol = 2 if len(configs) == 4 else len(configs)
+    nrow = math.ceil(len(configs) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(6.0 * ncol, 3.2 * nrow + 0.8), sharey=True,
+                             sharex=True, squeeze=False)
+    axes = [ax for row in axes for ax in row]
     mu_sorted = sorted(mus)
     dmu = min(np.diff(mu_sorted)) if len(mu_sorted) > 1 else 0.1
-    for ax, config in zip(axes[0], configs):
+    for ax, config in zip(axes, configs):
         sub = [r for r in nominal if r['config'] == config]
         for reason, (label, colour) in REASON_COLOURS.items():
             pts = [r for r in sub if (r['reason'] or '') == reason]
             if pts:
-                ax.scatter([r[SPEED_KEY] for r in pts], [r['mu'] for r in pts], s=28,
+                ax.scatter([r[SPEED_KEY] for r in pts], [r['mu'] for r in pts], s=40,
                            marker='s', color=colour, label=label, edgecolors='none')
         ax.set_title(CONFIG_LABELS[config])
-        ax.set_xlabel('speed [km/h]')
         ax.set_ylim(mu_sorted[0] - dmu / 2, mu_sorted[-1] + dmu / 2)
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel('road friction mu [-]')
+    for ax in axes[-ncol:]:
+        ax.set_xlabel('speed [km/h]')
+    for ax in axes[::ncol]:
+        ax.set_ylabel('road friction mu [-]')
     handles = {}
-    for ax in axes[0]:
+    for ax in axes:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
     fig.legend(handles.values(), handles.keys(), loc='lower center', ncol=len(handles),
                frameon=False)
     fig.suptitle(f'{title}: first failure reason per case (passed: stable and course passed)')
-    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.06, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
 
+def _speeds(rows: list[dict], key: str, top: float) -> np.ndarray:
+    """A boundary per row [km/h]: None (never passed) as NaN, open at the top as ``top``."""
+    return np.array([np.nan if r[key] is None else r[key] for r in rows], dtype=float)
+
+
 def figure_overlay(env: list[dict], path: Path, title: str) -> Path | None:
     """v_max(mu) of every configuration, stable and course passed, with the computed bounds.
 
-    The path's friction limit (:func:`~.bounds.path_speed_limit`) and the point-mass bound of
-    the course (:func:`~.bounds.course_speed_bound`) are computed at each friction value.
-    Error bars span each bracket (passing speed to the failing one); a boundary that is not
-    monotonic in speed also shows the speed up to which every tested speed passed (dotted).
+    Solid lines: the speed up to which every tested speed passed, with an error bar to the
+    failing speed above it. Where a criterion passes again above its first failure (not
+    monotonic in speed) the highest passing speed is drawn as a hollow marker on a dotted line.
+    Triangles: passed up to the top of the grid. The path's friction limit
+    (:func:`~.bounds.path_speed_limit`) and the point-mass bound of the course
+    (:func:`~.bounds.course_speed_bound`) are computed at each friction value.
     """
     nominal = [r for r in env if r['sample'] == min(x['sample'] for x in env)]
     mus = sorted({r['mu'] for r in nominal})
     if len(mus) < 2:
         return None
     configs = [c for c in CONFIGS if any(r['config'] == c for r in nominal)]
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2), sharey=True)
     mu_fine = np.linspace(mus[0], mus[-1], 25)
     limit = [path_speed_limit(m) for m in mu_fine]
     bound = [course_speed_bound(m) for m in mu_fine]
-    top = max(r['v_max_kmh'] or 0 for r in nominal)
+    top = max(max(r['speeds_kmh'].split(), key=float) for r in nominal)
+    top = float(top)
     for ax, criterion in zip(axes, CRITERIA):
         ax.plot(mu_fine, limit, 'k--', lw=1.2,
                 label='path friction limit sqrt(mu g / kappa_max)')
@@ -244,31 +259,31 @@ def figure_overlay(env: list[dict], path: Path, title: str) -> Path | None:
         for i, config in enumerate(configs):
             sub = sorted((r for r in nominal if r['config'] == config
                           and r['criterion'] == criterion), key=lambda r: r['mu'])
-            x = np.array([r['mu'] for r in sub]) + (i - 1.5) * 0.004
-            v = np.array([np.nan if r['v_max_kmh'] is None else r['v_max_kmh'] for r in sub])
-            hi = np.array([np.nan if r['v_max_fail_kmh'] is None else r['v_max_fail_kmh']
-                           for r in sub])
-            line = ax.errorbar(x, v, yerr=[np.zeros_like(v), np.nan_to_num(hi - v)],
+            x = np.array([r['mu'] for r in sub]) + (i - 1.5) * 0.005
+            c = _speeds(sub, 'v_contiguous_kmh', top)
+            fail = _speeds(sub, 'v_contiguous_fail_kmh', top)
+            line = ax.errorbar(x, c, yerr=[np.zeros_like(c), np.nan_to_num(fail - c)],
                                marker='o', ms=4, capsize=3, label=CONFIG_LABELS[config])
-            opened = [r['v_max_fail_kmh'] is None and r['v_max_kmh'] is not None for r in sub]
-            if any(opened):
-                ax.scatter(x[opened], v[opened], marker='^', s=60,
-                           color=line[0].get_color(), zorder=5)
-            broken = [not r['monotonic'] for r in sub]
-            if any(broken):
-                c = np.array([np.nan if r['v_contiguous_kmh'] is None else
-                              r['v_contiguous_kmh'] for r in sub])
-                ax.plot(x[broken], c[broken], linestyle='none', marker='x', ms=7,
-                        color=line[0].get_color())
-        ax.set_title(f'{CRITERION_LABELS[criterion]}: highest passing speed')
+            colour = line[0].get_color()
+            opened = np.isnan(fail) & ~np.isnan(c)
+            if opened.any():
+                ax.scatter(x[opened], c[opened], marker='^', s=60, color=colour, zorder=5)
+            broken = np.array([not r['monotonic'] for r in sub])
+            if broken.any():
+                v = _speeds(sub, 'v_max_kmh', top)
+                ax.plot(x[broken], v[broken], linestyle='none', marker='o', ms=8,
+                        markerfacecolor='none', color=colour)
+                for xi, ci, vi in zip(x[broken], c[broken], v[broken]):
+                    ax.plot([xi, xi], [ci, vi], ':', color=colour, lw=1)
+        ax.set_title(f'{CRITERION_LABELS[criterion]}')
         ax.set_xlabel('road friction mu [-]')
         ax.set_ylim(0, max(top, max(bound)) * 1.08)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel('speed [km/h]')
     axes[1].legend(fontsize=8, loc='upper left')
-    fig.suptitle(f'{title}: error bars to the failing speed above; triangles passed at the '
-                 'top of the grid; crosses: every lower speed passed up to there',
-                 fontsize=9)
+    fig.suptitle(f'{title}: every tested speed passes up to the line (bar: to the failing '
+                 'speed); hollow: highest speed passing again above a failure; triangle: top '
+                 'of the grid', fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
