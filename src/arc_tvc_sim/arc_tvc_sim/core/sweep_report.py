@@ -292,45 +292,75 @@ def figure_overlay(env: list[dict], path: Path, title: str) -> Path | None:
 
 def figure_robustness(rows: list[dict], keys: list[str], path: Path, title: str,
                       bins: int = 5) -> Path | None:
-    """Pass rate (stable, course passed) against each perturbed key, per configuration."""
+    """Pass rate against each perturbed key, per configuration: course (solid), stable (dashed).
+
+    The cases are binned by quantile of the key's drawn value; ``plant.tire.*`` keys show the
+    front axle's value.
+    """
     keys = [k for k in keys if any(r.get(k) is not None for r in rows)]
     if not keys:
         return None
     configs = [c for c in CONFIGS if any(r['config'] == c for r in rows)]
-    fig, axes = plt.subplots(2, len(keys), figsize=(3.6 * len(keys), 6.0), squeeze=False,
+    ncol = min(4, len(keys))
+    nrow = math.ceil(len(keys) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.8 * ncol, 3.0 * nrow + 0.9), squeeze=False,
                              sharey=True)
-    for j, key in enumerate(keys):
+    axes = [ax for row in axes for ax in row]
+    colours = plt.rcParams['axes.prop_cycle'].by_key()['color']
+    for ax, key in zip(axes, keys):
         values = np.array([float(r[key]) for r in rows if r.get(key) is not None])
         edges = np.unique(np.quantile(values, np.linspace(0, 1, bins + 1)))
         if edges.size < 2:
             edges = np.array([values.min() - 0.5, values.max() + 0.5])
-        for i, criterion in enumerate(CRITERIA):
-            ax = axes[i][j]
-            for config in configs:
-                sub = [r for r in rows if r['config'] == config and r.get(key) is not None]
-                x = np.array([float(r[key]) for r in sub])
+        for n, config in enumerate(configs):
+            sub = [r for r in rows if r['config'] == config and r.get(key) is not None]
+            x = np.array([float(r[key]) for r in sub])
+            which = np.clip(np.searchsorted(edges, x, side='right') - 1, 0, edges.size - 2)
+            for criterion, style in (('course_passed', '-'), ('stable', '--')):
                 ok = np.array([bool(r[criterion]) for r in sub])
-                which = np.clip(np.searchsorted(edges, x, side='right') - 1, 0,
-                                edges.size - 2)
-                centres, rates = [], []
-                for b in range(edges.size - 1):
-                    m = which == b
-                    if m.any():
-                        centres.append(x[m].mean())
-                        rates.append(100.0 * ok[m].mean())
-                ax.plot(centres, rates, marker='o', label=CONFIG_LABELS[config])
-            ax.set_ylim(-5, 105)
-            ax.grid(alpha=0.3)
-            if i == 1:
-                ax.set_xlabel(key.lstrip('~'))
-            if j == 0:
-                ax.set_ylabel(f'{CRITERION_LABELS[criterion]} [% of cases]')
-    axes[0][0].legend(fontsize=8)
-    fig.suptitle(f'{title}: pass rate against each perturbation (binned by quantile)')
+                centres = [x[which == b].mean() for b in range(edges.size - 1)
+                           if (which == b).any()]
+                rates = [100.0 * ok[which == b].mean() for b in range(edges.size - 1)
+                         if (which == b).any()]
+                ax.plot(centres, rates, style, marker='o', ms=3, color=colours[n % 10],
+                        label=CONFIG_LABELS[config] if style == '-' else None)
+        ax.set_ylim(-5, 105)
+        ax.grid(alpha=0.3)
+        name = key.lstrip('~')
+        ax.set_xlabel(name + (' (front axle)' if name.startswith('plant.tire.') else ''))
+    for ax in axes[len(keys):]:
+        ax.set_visible(False)
+    for ax in axes[::ncol]:
+        ax.set_ylabel('pass rate [% of cases]')
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f'{title}: pass rate against each perturbation (binned by quantile); solid: '
+                 'course passed, dashed: stable', fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def kpi_spread(rows: list[dict]) -> list[str]:
+    """Markdown table: per configuration, median and 5-95 % range of the main KPIs."""
+    keys = (('e_y_rms_m', 'e_Y RMS [m]', '{:.3f}'), ('e_y_max_m', 'e_Y max [m]', '{:.3f}'),
+            ('beta_run_max_deg', 'beta max, run [deg]', '{:.2f}'),
+            ('a_y_max_g', 'a_y max [g]', '{:.3f}'), ('cones_hit', 'cones hit', '{:.0f}'))
+    configs = [c for c in CONFIGS if any(r['config'] == c for r in rows)]
+    lines = ['| KPI: median [5 %, 95 %] | ' + ' | '.join(CONFIG_LABELS[c] for c in configs)
+             + ' |', '|' + ' --- |' * (len(configs) + 1)]
+    for key, label, fmt in keys:
+        cells = []
+        for config in configs:
+            v = np.array([float(r[key]) for r in rows if r['config'] == config
+                          and r[key] is not None], dtype=float)
+            if not v.size:
+                cells.append('-')
+                continue
+            lo, mid, hi = np.percentile(v, [5, 50, 95])
+            cells.append(f'{fmt.format(mid)} [{fmt.format(lo)}, {fmt.format(hi)}]')
+        lines.append(f'| {label} | ' + ' | '.join(cells) + ' |')
+    return lines
 
 
 # -- report ----------------------------------------------------------------------------------
@@ -453,7 +483,9 @@ def write_report(out: Path, sweep: Sweep, run, command: str, revision: str) -> P
     perturbed = [f'~{k}' for k in sorted(spec.monte_carlo.perturb)]
     fig = figure_robustness(rows, perturbed, fig_dir / 'robustness.png', spec.name)
     if fig:
-        lines += [f'![pass rate against the perturbations](figures/{fig.name})', '']
+        lines += [f'![pass rate against the perturbations](figures/{fig.name})', '',
+                  f'KPIs over the {spec.monte_carlo.samples} perturbed samples of every grid '
+                  'point:', ''] + kpi_spread(rows) + ['']
     lines += ['## The spec', '', '```yaml', sweep.text.rstrip(), '```', '',
               'Tables: ' + ', '.join(f'`{p.name}`' for p in tables)
               + (', `envelope.csv`' if env else ''), '']
