@@ -406,6 +406,7 @@ def write_report(out: Path, sweep: Sweep, run, command: str, revision: str) -> P
     state = (f'**interrupted ({run.interrupted})**: {len(rows)} of the cases so far finished; '
              '`--resume` completes it' if run.interrupted else 'completed')
     v = versions()
+    case_time = sum(r['wall_time_s'] for r in rows if math.isfinite(r['wall_time_s']))
     lines = [f'# Sweep `{spec.name}`' + (f': {spec.description}' if spec.description else ''),
              '',
              f'- command: `{command}`',
@@ -414,8 +415,9 @@ def write_report(out: Path, sweep: Sweep, run, command: str, revision: str) -> P
              f'- backend: {run.backend or "none (every case reused)"}'
              + (f', {run.workers} workers' if run.workers else ''),
              f'- {state}: {len(rows)} cases ({run.ran} run now, {run.reused} reused from '
-             f'earlier runs in this directory), {len(crashed)} crashed; wall time '
-             f'{run.wall_time_s:.1f} s',
+             f'earlier runs in this directory), {len(crashed)} crashed; wall time of this run '
+             f'{run.wall_time_s:.1f} s; the cases took {case_time:.0f} s in their workers '
+             '(all runs)',
              f'- base scenario `{spec.base}`; the spec is at the end of this report and in '
              '`spec.yaml`; every case in `results.csv` and `cases/<case_id>/`', '']
     if crashed:
