@@ -38,6 +38,7 @@ from arc_tvc_msgs.msg import (
     YawMomentDemand,
 )
 from arc_tvc_ros import convert, topics
+from arc_tvc_ros.gate import QosMismatches
 from arc_tvc_ros.inputs import StateInput
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.monitor import wall
@@ -113,15 +114,17 @@ class MpcNode(GraphNode):
             (YAW_MOMENT, YawMomentDemand, topics.YAW_MOMENT)) if c in p.outputs}
         self.pub_status = self.output(MpcStatus, topics.MPC_STATUS)
         state_dl = 0.0 if p.lockstep else p.deadline_factor / p.allocator_hz
-        self.input(VehicleState, topics.STATE, self._on_state, state_dl)
-        self.state_input = StateInput(self, mon, self.schedule.tick_ns, self.vehicle)
+        self.state_sub = self.input(VehicleState, topics.STATE, self._on_state, state_dl)
+        self.state_input = StateInput(self, mon, self.schedule.tick_ns, self.vehicle,
+                                      self.p.max_age_ns(1.0 / self.p.allocator_hz))
         if p.path == 'topic':
             # Volatile and latched readers: a planner may publish either way.
             for cls, topic in ((Path, topics.PATH), (Trajectory, topics.TRAJECTORY)):
                 for latched in (False, True):
                     self.create_subscription(
                         cls, topic, lambda raw, c=cls: self._on_path(raw, c),
-                        path_qos() if latched else reliable(1), raw=True)
+                        path_qos() if latched else reliable(1), raw=True,
+                        event_callbacks=QosMismatches.paired())
             self.create_timer(0.02, self._take_path, clock=Clock(
                 clock_type=ClockType.STEADY_TIME))
         else:
@@ -136,8 +139,8 @@ class MpcNode(GraphNode):
             self.pub_path.publish(convert.path_message(self.own_path))
             self.pub_trajectory.publish(convert.trajectory_message(self.own_path))
         if not self.p.lockstep:
-            self.monitor.watchdogs[topics.STATE] = (self.p.stale_periods / self.p.allocator_hz,
-                                                    lambda: self.state_input.wall)
+            self.monitor.watch(topics.STATE, self.p.stale_periods / self.p.allocator_hz,
+                               lambda: self.state_input.wall)
 
     # -- a path from a planner: prepared off the control step ------------------------------
 
@@ -191,6 +194,7 @@ class MpcNode(GraphNode):
                 self.stepped_ns = stamp
                 self._step(m, stamp)
             return
+        stamp, m = self.newest(self.state_sub, self.state_input.accept, accepted)
         # A state ends its watchdog's fallback (no step) at once, not at the next 1 Hz check.
         self.monitor.set_stale(topics.STATE, False, 0.0)
         if self.schedule.mpc_due(stamp, self.stepped_ns):

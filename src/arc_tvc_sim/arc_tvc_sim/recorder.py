@@ -28,13 +28,13 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.gate import Endpoint
+from arc_tvc_ros.gate import Endpoint, QosMismatches
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
 from arc_tvc_ros.qos import path_qos, reliable
 from arc_tvc_ros.runtime import StopSignals, init, make_executor, settle_heap, warm_logging
-from arc_tvc_sim.bag import TOPICS, BagWriter, qos_dict
+from arc_tvc_sim.bag import TOPICS, BagWriter, qos_dict, stamp_of
 
 LATCHED = (tp.PATH, tp.TRAJECTORY)
 """Topics published latched (transient local) by planners."""
@@ -109,22 +109,6 @@ def type_hash(type_name: str) -> str:
     return json.loads(description.read_text())['type_hashes'][0]['hash_string']
 
 
-def stamp_of(raw: bytes, tf: bool) -> int:
-    """The stamp [ns] a recorded CDR payload begins with.
-
-    Every recorded type starts with a builtin_interfaces/Time (its header stamp, or the clock)
-    after the 4-byte encapsulation: int32 sec, uint32 nanosec, little endian as Fast DDS writes
-    it. A tf2_msgs/TFMessage starts with its sequence length: its first transform's stamp (0
-    when it has none).
-    """
-    if tf:
-        if len(raw) < 16 or not int.from_bytes(raw[4:8], 'little'):
-            return 0
-        raw = raw[4:]
-    return (int.from_bytes(raw[4:8], 'little', signed=True) * 1_000_000_000
-            + int.from_bytes(raw[8:12], 'little'))
-
-
 class RecorderNode(GraphNode):
     def __init__(self) -> None:
         super().__init__('arc_tvc_recorder', RecorderParams)
@@ -143,7 +127,8 @@ class RecorderNode(GraphNode):
             sub = self.create_subscription(
                 msg_class(type_name), topic,
                 lambda raw, t=topic: self._on_message(t, raw), reliable(READER_DEPTH),
-                raw=True)
+                raw=True, event_callbacks=(QosMismatches.paired() if topic in LATCHED
+                                           else self.qos_mismatches.subscription(topic)))
             self._endpoints.append(Endpoint(sub, needs_peer=False))
         # A latched topic's publisher may have published before the recorder joined: a latched
         # reader gets that from its history (a volatile one matches every publisher, a latched
@@ -153,7 +138,7 @@ class RecorderNode(GraphNode):
             self.create_subscription(
                 msg_class(TOPICS[topic]), topic,
                 lambda raw, t=topic: self._on_message(t, raw, latched=True), path_qos(),
-                raw=True)
+                raw=True, event_callbacks=QosMismatches.paired())
         self.create_timer(self.p.flush_period, self.bag.flush,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
