@@ -65,14 +65,27 @@ def timed_sweep(text: str, name: str, make_backend, quiet: bool = True) -> dict:
 
 
 def case_figures(result: dict) -> dict:
-    """Cost per case (in the worker) and the throughput of a sweep."""
+    """Cost per case (in the worker) and the throughput of a sweep.
+
+    ``cpu_share`` is the CPU time the cases got over ``workers`` x the run's wall time: 1.0
+    when every worker had a core to itself; on a machine shared with other processes, less.
+    """
     cost = [r['wall_time_s'] for r in result['rows']]
+    cpu = [r['cpu_time_s'] for r in result['rows']]
     run_s = result['wall_time_s'] - result['backend_start_s']
     return {'cases': result['cases'], 'workers': result['workers'],
             'wall_time_s': result['wall_time_s'], 'backend_start_s': result['backend_start_s'],
             'case_mean_s': statistics.fmean(cost), 'case_median_s': statistics.median(cost),
+            'case_cpu_mean_s': statistics.fmean(cpu),
+            'cpu_share': sum(cpu) / run_s / result['workers'],
             'cases_per_s': result['cases'] / run_s,
-            'cases_per_s_per_core': result['cases'] / run_s / result['workers']}
+            'cases_per_s_per_core': result['cases'] / run_s / result['workers'],
+            'load_average': os.getloadavg()[0]}
+
+
+def run_time(figures: dict) -> float:
+    """A sweep's wall time without its backend's start-up [s]."""
+    return figures['wall_time_s'] - figures['backend_start_s']
 
 
 def memory_figures(rows: list[dict], warmup: int = 20, window: int = 50) -> dict:

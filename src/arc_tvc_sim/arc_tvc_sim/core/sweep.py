@@ -625,9 +625,11 @@ def run_case(case: Case) -> dict:
 
     Returns a dict with ``case_id``, ``status`` (``completed`` or ``crashed``), ``kpis`` (the
     keys of ``compute_kpis``; None when crashed), ``traceback`` ('' when completed),
-    ``wall_time_s`` and ``worker`` (host, pid, RSS now and peak [MB] after the run).
+    ``wall_time_s``, ``cpu_time_s`` (this process's CPU time of the case: below the wall time
+    when other processes share the cores) and ``worker`` (host, pid, RSS now and peak [MB]
+    after the run).
     """
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     kpis, trace = None, ''
     try:
         i = case.inputs
@@ -644,6 +646,7 @@ def run_case(case: Case) -> dict:
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
     return {'case_id': case.case_id, 'status': 'crashed' if trace else 'completed',
             'kpis': kpis, 'traceback': trace, 'wall_time_s': time.perf_counter() - start,
+            'cpu_time_s': time.process_time() - cpu_start,
             'worker': {'host': socket.gethostname(), 'pid': os.getpid(), 'rss_mb': _rss_mb(),
                        'peak_rss_mb': peak}}
 
@@ -768,7 +771,7 @@ KPI_COLUMNS = ('e_y_rms_m', 'e_y_max_m', 'e_psi_rms_rad', 'e_psi_max_rad', 'a_y_
                'control_effort', 'spin_out', 'cones_hit', 'gates_passed', 'finite',
                'sideslip_slack_active_pct', 'duration_s')
 """The scalar KPIs of a case in the results table (all of them are in its kpis.json)."""
-TIMING_COLUMNS = ('wall_time_s', 'worker_host', 'worker_pid', 'worker_rss_mb',
+TIMING_COLUMNS = ('wall_time_s', 'cpu_time_s', 'worker_host', 'worker_pid', 'worker_rss_mb',
                   'worker_peak_rss_mb', 'mpc_mean_ms', 'allocator_mean_ms')
 """Columns that depend on the machine and the moment, not on the case: every other column of
 two runs of one sweep on any backends is equal."""
@@ -799,7 +802,10 @@ def result_row(case: Case, result: dict, criteria: Criteria) -> dict:
                     'mpc_mean_ms': k['exec_time']['mpc']['mean_ms'],
                     'allocator_mean_ms': k['exec_time']['allocator']['mean_ms']})
     w = result['worker']
-    row.update({'wall_time_s': result['wall_time_s'], 'worker_host': w['host'],
+    # .get: a case finished before the CPU time was recorded has none
+    row.update({'wall_time_s': result['wall_time_s'],
+                'cpu_time_s': result.get('cpu_time_s', float('nan')),
+                'worker_host': w['host'],
                 'worker_pid': w['pid'], 'worker_rss_mb': w['rss_mb'],
                 'worker_peak_rss_mb': w['peak_rss_mb']})
     return row

@@ -53,7 +53,7 @@ def worker_init() -> None:
 def crashed(case: Case, message: str) -> dict:
     """The result of a case whose worker died (no traceback of its own)."""
     return {'case_id': case.case_id, 'status': 'crashed', 'kpis': None, 'traceback': message,
-            'wall_time_s': float('nan'),
+            'wall_time_s': float('nan'), 'cpu_time_s': float('nan'),
             'worker': {'host': '', 'pid': -1, 'rss_mb': float('nan'),
                        'peak_rss_mb': float('nan')}}
 
