@@ -28,6 +28,7 @@
   <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-clarabel</exec_depend>
   <exec_depend>python3-foxglove-sdk-pip</exec_depend>
+  <exec_depend>python3-joblib</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
