@@ -1,1 +1,0 @@
-ament_cmake_symlink_install_targets("TARGET_FILES" "/work/main/build/ackermann_msgs/rosidl_generator_py/ackermann_msgs/ackermann_msgs_s__rosidl_typesupport_introspection_c.so" "TARGETS" "ackermann_msgs_s__rosidl_typesupport_introspection_c" "DESTINATION" "lib/python3.11/site-packages/ackermann_msgs")

@@ -1,1 +1,0 @@
-ament_cmake_symlink_install_targets("TARGET_FILES" "/work/main/build/arc_tvc_msgs/rosidl_generator_py/arc_tvc_msgs/arc_tvc_msgs_s__rosidl_typesupport_c.so" "TARGETS" "arc_tvc_msgs_s__rosidl_typesupport_c" "DESTINATION" "lib/python3.11/site-packages/arc_tvc_msgs")

@@ -1,9 +1,0 @@
-# generated from colcon_core/shell/template/command_prefix.sh.em
-. "/work/main/install/ackermann_msgs/share/ackermann_msgs/package.sh"
-. "/work/main/install/arc_tvc_core/share/arc_tvc_core/package.sh"
-. "/work/main/install/arc_tvc_msgs/share/arc_tvc_msgs/package.sh"
-. "/work/main/install/tf2_msgs/share/tf2_msgs/package.sh"
-. "/work/main/install/arc_tvc_ros/share/arc_tvc_ros/package.sh"
-. "/work/main/install/arc_tvc_allocator/share/arc_tvc_allocator/package.sh"
-. "/work/main/install/arc_tvc_mpc/share/arc_tvc_mpc/package.sh"
-. "/work/main/install/arc_tvc_plant/share/arc_tvc_plant/package.sh"

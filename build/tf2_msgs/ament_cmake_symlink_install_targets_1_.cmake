@@ -1,1 +1,0 @@
-ament_cmake_symlink_install_targets("TARGET_FILES" "/work/main/build/tf2_msgs/rosidl_generator_py/tf2_msgs/tf2_msgs_s__rosidl_typesupport_introspection_c.so" "TARGETS" "tf2_msgs_s__rosidl_typesupport_introspection_c" "DESTINATION" "lib/python3.11/site-packages/tf2_msgs")

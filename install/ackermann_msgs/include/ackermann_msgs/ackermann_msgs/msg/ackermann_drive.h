@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/rosidl_generator_c/ackermann_msgs/msg/ackermann_drive.h

@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/rosidl_typesupport_fastrtps_c/ackermann_msgs/msg/detail/ackermann_drive__rosidl_typesupport_fastrtps_c.h

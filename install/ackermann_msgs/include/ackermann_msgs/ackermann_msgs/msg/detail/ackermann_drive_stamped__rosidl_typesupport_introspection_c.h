@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/rosidl_typesupport_introspection_c/ackermann_msgs/msg/detail/ackermann_drive_stamped__rosidl_typesupport_introspection_c.h

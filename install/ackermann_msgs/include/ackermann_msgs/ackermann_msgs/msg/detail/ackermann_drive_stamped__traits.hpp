@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/rosidl_generator_cpp/ackermann_msgs/msg/detail/ackermann_drive_stamped__traits.hpp

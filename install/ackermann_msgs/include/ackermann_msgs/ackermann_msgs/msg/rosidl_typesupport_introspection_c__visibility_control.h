@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/rosidl_typesupport_introspection_c/ackermann_msgs/msg/rosidl_typesupport_introspection_c__visibility_control.h

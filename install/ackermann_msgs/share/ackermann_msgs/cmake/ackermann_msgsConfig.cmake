@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/ament_cmake_core/ackermann_msgsConfig.cmake

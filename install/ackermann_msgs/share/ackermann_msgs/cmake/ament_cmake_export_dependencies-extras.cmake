@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/ament_cmake_export_dependencies/ament_cmake_export_dependencies-extras.cmake

@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/ament_cmake_export_libraries/ament_cmake_export_libraries-extras.cmake

@@ -1,1 +1,0 @@
-/work/main/build/ackermann_msgs/ament_cmake_export_targets/ament_cmake_export_targets-extras.cmake

@@ -1,1 +1,0 @@
-/work/main/.venv/lib/python3.11/site-packages/ament_package/template/environment_hook/library_path.sh

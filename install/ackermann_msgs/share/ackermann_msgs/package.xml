@@ -1,1 +1,0 @@
-/work/main/ros_ws/compat/ackermann_msgs/package.xml

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_typesupport_introspection_c/arc_tvc_msgs/msg/detail/camber_command__rosidl_typesupport_introspection_c.h

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_generator_cpp/arc_tvc_msgs/msg/detail/camber_command__traits.hpp

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_typesupport_fastrtps_c/arc_tvc_msgs/msg/detail/mpc_status__rosidl_typesupport_fastrtps_c.h

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_typesupport_introspection_cpp/arc_tvc_msgs/msg/detail/trajectory__rosidl_typesupport_introspection_cpp.hpp

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_typesupport_fastrtps_cpp/arc_tvc_msgs/msg/detail/yaw_moment_demand__rosidl_typesupport_fastrtps_cpp.hpp

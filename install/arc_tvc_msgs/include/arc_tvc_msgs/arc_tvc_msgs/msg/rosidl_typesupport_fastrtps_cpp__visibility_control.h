@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_typesupport_fastrtps_cpp/arc_tvc_msgs/msg/rosidl_typesupport_fastrtps_cpp__visibility_control.h

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_generator_c/arc_tvc_msgs/msg/trajectory.h

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/ament_cmake_export_dependencies/ament_cmake_export_dependencies-extras.cmake

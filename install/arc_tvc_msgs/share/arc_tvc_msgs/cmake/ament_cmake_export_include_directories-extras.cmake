@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/ament_cmake_export_include_directories/ament_cmake_export_include_directories-extras.cmake

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/ament_cmake_export_libraries/ament_cmake_export_libraries-extras.cmake

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/ament_cmake_core/arc_tvc_msgsConfig-version.cmake

@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_msgs/rosidl_cmake/rosidl_cmake_export_typesupport_libraries-extras.cmake

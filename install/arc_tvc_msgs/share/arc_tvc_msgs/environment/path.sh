@@ -1,1 +1,0 @@
-/work/main/.venv/share/ament_cmake_core/cmake/environment_hooks/environment/path.sh

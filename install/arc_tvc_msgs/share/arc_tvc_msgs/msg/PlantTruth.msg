@@ -1,1 +1,0 @@
-/work/main/src/arc_tvc_msgs/msg/PlantTruth.msg

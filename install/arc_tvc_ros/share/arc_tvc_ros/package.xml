@@ -1,1 +1,0 @@
-/work/main/build/arc_tvc_ros/package.xml

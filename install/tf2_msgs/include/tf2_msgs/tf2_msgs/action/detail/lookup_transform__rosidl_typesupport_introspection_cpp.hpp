@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_typesupport_introspection_cpp/tf2_msgs/action/detail/lookup_transform__rosidl_typesupport_introspection_cpp.hpp

@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_typesupport_introspection_c/tf2_msgs/msg/detail/tf2_error__rosidl_typesupport_introspection_c.h

@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_typesupport_fastrtps_cpp/tf2_msgs/msg/detail/tf_message__rosidl_typesupport_fastrtps_cpp.hpp

@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_generator_c/tf2_msgs/msg/detail/tf_message__type_support.h

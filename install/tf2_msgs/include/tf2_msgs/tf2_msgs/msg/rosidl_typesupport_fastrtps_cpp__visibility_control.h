@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_typesupport_fastrtps_cpp/tf2_msgs/msg/rosidl_typesupport_fastrtps_cpp__visibility_control.h

@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/rosidl_generator_c/tf2_msgs/srv/detail/frame_graph__type_support.h

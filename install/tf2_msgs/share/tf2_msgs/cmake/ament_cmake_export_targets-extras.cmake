@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/ament_cmake_export_targets/ament_cmake_export_targets-extras.cmake

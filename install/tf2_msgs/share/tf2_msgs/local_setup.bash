@@ -1,1 +1,0 @@
-/work/main/build/tf2_msgs/ament_cmake_environment_hooks/local_setup.bash

@@ -1,1 +1,0 @@
-/work/main/ros_ws/compat/tf2_msgs/package.xml
