@@ -89,3 +89,17 @@ def test_bad_polylines_are_rejected():
         ReferencePath(np.array([0.0, 0.0, 1.0]), np.zeros(3))
     with pytest.raises(ValueError, match='speed'):
         ReferencePath(np.array([0.0, 1.0]), np.zeros(2), np.array([1.0, -1.0]))
+
+
+def test_vectorized_lateral_errors_equal_the_projection_of_each_point():
+    path = dlc_path(speed=38.9)
+    rng = np.random.default_rng(0)
+    x = rng.uniform(-60.0, 430.0, 3000)
+    ref = path.preview(path.s)
+    y = np.interp(x, ref.x, ref.y) + rng.normal(0.0, 1.0, x.size)
+    proj = [path.project(a, b, 0.0) for a, b in zip(x, y)]
+    # Hints up to 1.5 m off (some land on the searched range's edge: the full search then).
+    hint = np.clip(np.array([p.index for p in proj]) + rng.integers(-15, 16, x.size), 0, None)
+    e_y, index = path.lateral_errors(np.stack([x, x]), np.stack([y, y]), hint, halfwidth=10)
+    np.testing.assert_array_equal(e_y[0], [p.e_y for p in proj])
+    np.testing.assert_array_equal(index[1], [p.index for p in proj])

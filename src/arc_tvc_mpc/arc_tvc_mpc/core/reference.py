@@ -158,6 +158,58 @@ class ReferencePath:
         e_psi = _wrap(psi - psi_path)
         return Projection(s=float(s), e_y=float(e_y), e_psi=e_psi, index=i)
 
+    def lateral_errors(self, x: np.ndarray, y: np.ndarray, hint: np.ndarray,
+                       halfwidth: int = 20) -> tuple[np.ndarray, np.ndarray]:
+        """Signed lateral errors of many points, each searched near its own hint segment.
+
+        The e_y of :meth:`project` for every point, vectorized: each point is compared with
+        the ``2 halfwidth + 1`` segments around ``hint``; a point whose nearest segment lies on
+        the edge of that range is projected again by :meth:`project` (its full search), so the
+        result is :meth:`project`'s whenever the nearest segment is unique.
+
+        Parameters
+        ----------
+        x, y : ndarray, shape (..., n)
+            Positions [m].
+        hint : ndarray of int, shape (n,) or the shape of ``x``
+            Segment near each point (e.g. the projection of a nearby run).
+        halfwidth : int
+            Segments searched on each side of the hint.
+
+        Returns
+        -------
+        e_y : ndarray, shape of ``x``
+            Signed lateral error [m], positive left of the path.
+        index : ndarray of int, shape of ``x``
+            Segment of each foot point.
+        """
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        n_seg = self._seg_len.size
+        hint = np.broadcast_to(np.asarray(hint, dtype=np.int64), x.shape)
+        lo = np.clip(hint - halfwidth, 0, max(n_seg - 2 * halfwidth - 1, 0))
+        idx = lo[..., None] + np.arange(min(2 * halfwidth + 1, n_seg))
+        sx, sy, tx, ty, ln = (self._x[idx], self._y[idx], self._tx[idx], self._ty[idx],
+                              self._seg_len[idx])
+        rx = x[..., None] - sx
+        ry = y[..., None] - sy
+        t = (rx * tx + ry * ty) / ln
+        # The end segments extend as straight lines beyond the path (as in _nearest).
+        t = np.clip(t, np.where(idx == 0, -np.inf, 0.0), np.where(idx == n_seg - 1, np.inf, 1.0))
+        ex = rx - t * tx * ln
+        ey = ry - t * ty * ln
+        k = np.argmin(ex * ex + ey * ey, axis=-1)[..., None]
+        i = np.take_along_axis(idx, k, -1)[..., 0]
+        t = np.take_along_axis(t, k, -1)[..., 0]
+        px = self._x[i] + t * self._tx[i] * self._seg_len[i]
+        py = self._y[i] + t * self._ty[i] * self._seg_len[i]
+        e_y = self._tx[i] * (y - py) - self._ty[i] * (x - px)
+        edge = ((i == lo) & (lo > 0)) | ((i == lo + idx.shape[-1] - 1) & (i < n_seg - 1))
+        for j in zip(*np.nonzero(edge)):
+            p = self.project(float(x[j]), float(y[j]), 0.0, int(hint[j]))
+            e_y[j], i[j] = p.e_y, p.index
+        return e_y, i
+
     def _nearest(self, x: float, y: float, lo: int, hi: int) -> tuple[int, float, float]:
         """Nearest segment in [lo, hi): index, foot parameter t (in segment lengths), distance."""
         n_seg = self._seg_len.size

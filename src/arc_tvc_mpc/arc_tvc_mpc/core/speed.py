@@ -33,12 +33,24 @@ class SpeedController:
     def step(self, v_ref: float, v: float) -> float:
         """Force demand [N] for reference speed ``v_ref`` and measured speed ``v`` [m/s]."""
         p = self._p
-        e = v_ref - v
-        f_max = self._m * p.ax_max
-        integral = min(max(self._integral + e * self._Ts, -p.integral_max), p.integral_max)
-        fx = self._m * (p.kp * e + p.ki * integral)
-        if abs(fx) <= f_max or (fx > 0.0) != (e > 0.0):
-            self._integral = integral
-        else:
-            fx = self._m * (p.kp * e + p.ki * self._integral)
-        return min(max(fx, -f_max), f_max)
+        fx, self._integral = speed_law(p.kp, p.ki, p.ax_max, p.integral_max, self._m, self._Ts,
+                                       self._integral, v_ref, v)
+        return fx
+
+
+def speed_law(kp: float, ki: float, ax_max: float, integral_max: float, mass: float,
+              Ts: float, integral: float, v_ref: float, v: float) -> tuple[float, float]:
+    """One step of :class:`SpeedController` on plain floats: (F_xd [N], new integral [m]).
+
+    Plain arithmetic on purpose: the optimal-tracking rollouts compile this very function with
+    numba (arc_tvc_sim.core.rollout), so that they hold the speed exactly as the closed loop.
+    """
+    e = v_ref - v
+    f_max = mass * ax_max
+    new = min(max(integral + e * Ts, -integral_max), integral_max)
+    fx = mass * (kp * e + ki * new)
+    if abs(fx) <= f_max or (fx > 0.0) != (e > 0.0):
+        integral = new
+    else:
+        fx = mass * (kp * e + ki * integral)
+    return min(max(fx, -f_max), f_max), integral

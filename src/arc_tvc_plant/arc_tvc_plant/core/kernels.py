@@ -355,3 +355,30 @@ def simulate(x0: np.ndarray, U: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: n
     for k in range(n):
         X[k + 1] = rk4_step(X[k], U[k], P, TP, mu, dt)
     return X
+
+
+@numba.njit(cache=True)
+def rk4_into(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
+             dt: float, ws: np.ndarray, aux: np.ndarray) -> None:
+    """:func:`rk4_step` in place (``x`` becomes x(t+dt)), without its temporary arrays.
+
+    The same operations element by element, so the result is bit for bit rk4_step's (tested);
+    ``ws`` (5, NX) and ``aux`` (N_AUX, 4) are scratch space. For loops over many steps (the
+    optimal-tracking rollouts, arc_tvc_sim.core.rollout).
+    """
+    k1, k2, k3, k4, xs = ws[0], ws[1], ws[2], ws[3], ws[4]
+    h = 0.5 * dt
+    evaluate(x, u, P, TP, mu, k1, aux)
+    for i in range(NX):
+        xs[i] = x[i] + h * k1[i]
+    evaluate(xs, u, P, TP, mu, k2, aux)
+    for i in range(NX):
+        xs[i] = x[i] + h * k2[i]
+    evaluate(xs, u, P, TP, mu, k3, aux)
+    for i in range(NX):
+        xs[i] = x[i] + dt * k3[i]
+    evaluate(xs, u, P, TP, mu, k4, aux)
+    c = dt / 6.0
+    for i in range(NX):
+        x[i] = x[i] + c * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+

@@ -18,7 +18,9 @@ from arc_tvc_plant.core.params import load_plant_params, pack_plant
 from arc_tvc_plant.core.vehicle import G, load_vehicle
 from arc_tvc_sim.core.harness import RunResult, reference_path, road_friction, run_closed_loop
 from arc_tvc_sim.core.kpis import compute_kpis
+from arc_tvc_sim.core.optimal import reference
 from arc_tvc_sim.core.report import (
+    PAPER_TABLE2,
     figure_allocator,
     figure_faults,
     figure_states,
@@ -128,6 +130,44 @@ def _evidence(scenario: Scenario, kpis: dict, logs: dict) -> list[str]:
     return lines
 
 
+def optimum_lines(scenario: Scenario, kpis: dict) -> list[str]:
+    """Each configuration's closed-loop e_Y RMS beside its stored optimum, as a table.
+
+    The optimum is the best open-loop tracking of the plant for the scenario and configuration
+    (scripts/optimal_tracking, docs/reproduction.md), read from the stored optima; a missing or
+    stale one is named with the command that computes it.
+    """
+    configs = [c for c in CONFIGS if c in kpis]
+    paper = scenario.name == 'dlc_140_dry'
+    lines = ['| configuration | closed loop e_Y RMS [m] | optimum e_Y RMS [m] | closed loop / '
+             'optimum |' + (' paper e_Y RMS [m] |' if paper else ''),
+             '|' + ' --- |' * (5 if paper else 4)]
+    notes, optima = [], {}
+    for c in configs:
+        entry, why = reference(scenario, c)
+        ours = kpis[c]['e_y_rms_m']
+        if entry is None:
+            best, ratio = '-', '-'
+            notes.append(f'- {CONFIG_LABELS[c]}: {why} (`scripts/optimal_tracking --scenario '
+                         f'{scenario.name} --config {c} --store`).')
+        else:
+            optima[c] = entry['e_y_rms_m']
+            best, ratio = f'{optima[c]:.3f}', f'{ours / optima[c]:.2f}'
+        row = f'| {CONFIG_LABELS[c]} | {ours:.3f} | {best} | {ratio} |'
+        if paper:
+            row += f" {PAPER_TABLE2['e_y_rms_m'][CONFIGS.index(c)]:.3f} |"
+        lines.append(row)
+    lines += [''] + notes
+    if 'afs' in optima and 'afs_tvc_ac' in optima:
+        gain = improvement('e_y_rms_m', optima['afs'], optima['afs_tvc_ac'])
+        closed = improvement('e_y_rms_m', kpis['afs']['e_y_rms_m'],
+                             kpis['afs_tvc_ac']['e_y_rms_m'])
+        lines.append(f'- What the actuators buy on this car: the optimum of AFS+TVC+AC is '
+                     f'{gain:.0f} % below the optimum of AFS; in closed loop the full system is '
+                     f'{closed:.0f} % below AFS' + (' (paper: 32 %).' if paper else '.'))
+    return lines
+
+
 def _claims(scenario: Scenario, kpis: dict) -> list[str]:
     """The paper's claims for this scenario, each marked as holding or not in our runs."""
     out = []
@@ -193,6 +233,10 @@ def write_report(out_dir: Path, results: dict[str, tuple[Scenario, dict, dict]],
                   table2(kpis, with_paper=name == 'dlc_140_dry'), '',
                   '### Table 3: compute time per step', '',
                   table3(kpis, with_paper=name == 'dlc_140_dry'), '']
+        lines += ['### Against the optimal open-loop tracking', '',
+                  'The best e_Y RMS the plant allows for this scenario and configuration, with '
+                  'full knowledge of the path (scripts/optimal_tracking, docs/reproduction.md).',
+                  ''] + optimum_lines(scenario, kpis) + ['']
         claims = _claims(scenario, kpis)
         if claims:
             lines += ["### The paper's claims in our runs", ''] + claims + ['']

@@ -302,3 +302,58 @@ def write_json(path: Path, data: dict) -> None:
             return None
         return v
     path.write_text(json.dumps(clean(data), indent=2) + '\n')
+
+
+def figure_commands(runs: dict, out: Path, title: str) -> Path:
+    """Commands of runs against each other: steer, camber, wheel torques, torque difference.
+
+    ``runs`` maps a label to its log (solid for the first, dashed for the second, ...).
+    """
+    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    colors = plt.rcParams['axes.prop_cycle'].by_key()['color']
+    styles = ['-', '--', ':', '-.']
+    for j, (label, log) in enumerate(runs.items()):
+        ls = styles[j % len(styles)]
+        t = log['t']
+        axes[0].plot(t, np.degrees(log['delta_cmd']), ls, color=colors[0], label=label)
+        axes[1].plot(t, np.degrees(log['gamma_cmd']), ls, color=colors[1], label=label)
+        for i, name in enumerate(WHEELS):
+            axes[2].plot(t, log['torque_cmd'][:, i], ls, color=colors[2 + i], lw=1.0,
+                         label=f'{name.upper()} {label}')
+        tq = log['torque_cmd']
+        axes[3].plot(t, (tq[:, 1] + tq[:, 3]) - (tq[:, 0] + tq[:, 2]), ls, color=colors[6],
+                     label=label)
+    _style(axes[0], 'steer command [deg]')
+    _style(axes[1], 'camber command [deg]')
+    _style(axes[2], 'wheel torque command [N*m]')
+    _style(axes[3], 'torque right - left [N*m]')
+    for ax in axes:
+        ax.legend(fontsize=7, loc='upper right', ncol=2)
+    axes[-1].set_xlabel('t [s]')
+    axes[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def figure_convergence(history: list[dict], out: Path, title: str) -> Path:
+    """Objective RMS per iteration of an optimization (one colour per knot level)."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    levels = sorted({h['level'] for h in history})
+    x = np.arange(len(history))
+    rms_ = np.array([h['objective_rms_m'] for h in history])
+    lvl = np.array([h['level'] for h in history])
+    for level in levels:
+        keep = lvl == level
+        label = ('start' if level == 0 else
+                 f"level {level}: {history[int(np.argmax(keep))]['knot_spacing_m']:g} m knots")
+        ax.plot(x[keep], rms_[keep], 'o-', ms=3, label=label)
+    _style(ax, 'objective RMS [m]')
+    ax.set_xlabel('iteration (all levels)')
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
