@@ -324,7 +324,7 @@ def test_speed_schedule_switches_to_the_nearest_grid_model_equal_to_a_fresh_one(
         assert mpc._lin.u == pytest.approx(u_lin, abs=1e-9)
     fresh = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(30.0 + 3 * h))
     np.testing.assert_allclose(mpc._A_dense, fresh._A_dense, rtol=1e-9, atol=1e-12)
-    np.testing.assert_allclose(mpc._lin.G_y, fresh._lin.G_y, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(mpc._lin.W, fresh._lin.W, rtol=1e-9, atol=1e-12)
     assert mpc.schedule_misses == 0
 
 

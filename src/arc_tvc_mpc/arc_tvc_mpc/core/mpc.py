@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from arc_tvc_mpc.core.ltv import predict as ltv_predict
+from arc_tvc_mpc.core.ltv import vehicle_vector, whiten
 from arc_tvc_mpc.core.model import (
     INPUTS,
     NX,
@@ -51,6 +53,17 @@ SCHEDULE_MAX = 256
 
 
 @dataclass(frozen=True)
+class _Whitened:
+    """Condensed-QP data of one prediction model (LinearMpc._whiten)."""
+
+    M: np.ndarray
+    W: np.ndarray
+    G_u: np.ndarray
+    c_x: np.ndarray
+    A_z: np.ndarray
+
+
+@dataclass(frozen=True)
 class _Linearization:
     """Model and condensed-QP data at one speed ``u`` [m/s] (LinearMpc._linearize)."""
 
@@ -62,7 +75,28 @@ class _Linearization:
     S_u: np.ndarray
     h: np.ndarray
     M: np.ndarray
-    G_y: np.ndarray
+    W: np.ndarray
+    G_u: np.ndarray
+    c_x: np.ndarray
+    A_z: np.ndarray
+
+
+@dataclass(frozen=True)
+class _LtvModel:
+    """The model of one tick linearized along the predicted trajectory (LinearMpc._ltv).
+
+    Phi (Np, 4, 4), Gam (Np, 4, 5) per step (columns delta_f, gamma_r, delta_mz, kappa,
+    drift), S_u (4, Np, nz) and the free response free (4, Np) of the condensed prediction,
+    and its QP data as in _Linearization.
+    """
+
+    u: float
+    Phi: np.ndarray
+    Gam: np.ndarray
+    S_u: np.ndarray
+    free: np.ndarray
+    M: np.ndarray
+    W: np.ndarray
     G_u: np.ndarray
     c_x: np.ndarray
     A_z: np.ndarray
@@ -289,10 +323,26 @@ class LinearMpc:
         self._env_up = np.concatenate([np.arange(row, row + n) for row, n in self._env_rows])
         self._env_lo = self._env_up + np.repeat([n for _, n in self._env_rows],
                                                 [n for _, n in self._env_rows])
+        self._Se_in_rows = np.ascontiguousarray(np.concatenate(self._Se_in))
         # Held (stuck) channels: index in the decision vector -> value (freeze_channel).
         self._frozen: dict[int, float] = {}
         self._frozen_z = np.zeros(nz, dtype=bool)
-        self._build_schedule()
+        self.schedule_misses = 0
+        """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
+        self._ltv_mode = p.prediction == 'ltv'
+        if self._ltv_mode:
+            self._veh = vehicle_vector(vehicle)
+            self._ch_idx = np.array(self.channels, dtype=np.int64)
+            tire = p.tire_slope
+            self._tire = tuple(np.array(c, dtype=float) for c in (
+                tire.front_num, tire.front_den, tire.rear_num, tire.rear_den))
+            # Every tick builds its own model; this one (straight ahead at the start speed)
+            # only gives the solver its structure.
+            self._traj = None
+            self._use(self._ltv(max(p.u_min, self._start_speed()), np.zeros(NX + nu),
+                                np.zeros(p.Np)))
+        else:
+            self._build_schedule()
         self.reset()
 
     # -- model and QP matrices -------------------------------------------------------------
@@ -307,8 +357,6 @@ class LinearMpc:
         """
         self._u0 = max(self.params.u_min, self._start_speed())
         self._schedule: OrderedDict[int, _Linearization] = OrderedDict()
-        self.schedule_misses = 0
-        """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
         self._fill_schedule()
         self._use(self._schedule[0])
 
@@ -362,23 +410,19 @@ class LinearMpc:
         """Discretize, condense and whiten at speed ``u``."""
         p = self.params
         ch = list(self.channels)
-        nz, Np = self._nz, p.Np
+        Np = p.Np
         A, B, E = continuous_model(self.vehicle, u)
         A_d, BE_d = discretize(A, np.column_stack([B[:, ch], E]), p.Ts)
         B_d, E_d = BE_d[:, :-1], BE_d[:, -1]
         S_x, S_u, h = state_prediction(A_d, B_d, E_d, Np, p.blocks)
         S_u *= np.tile(self._du_max, len(p.blocks))          # columns in normalized moves z
-        # Weighted e_y, e_psi rows (2 Np, nz): H = W'W + H_in.
-        W = S_u[:2].reshape(2 * Np, nz) * self._sqrt_q[:, None]
-        H = W.T @ W + self._H_in
-        # Whitening z = M w with 2H = L L', M = L^-T: the QP Hessian in w is the identity.
-        L = np.linalg.cholesky(2.0 * H)
-        M = np.linalg.inv(L).T          # numpy, not scipy's LAPACK: see model.expm
-        # Columns of A on w (the slack columns are constant): rate rows M, amplitude rows,
-        # then each envelope's upper and lower rows.
-        A_z = np.zeros((self._m, nz))
-        A_z[:nz] = M
-        A_z[nz:2 * nz] = self._G_amp @ M
+        w = self._whiten(u, S_u)
+        return _Linearization(u=u, A_d=A_d, B_d=B_d, E_d=E_d,
+                              S_x=S_x.reshape(NX * Np, self._na), S_u=S_u, h=h, M=w.M,
+                              W=w.W, G_u=w.G_u, c_x=w.c_x, A_z=w.A_z)
+
+    def _whiten(self, u: float, S_u: np.ndarray) -> _Whitened:
+        """Cost, whitening and constraint columns of a condensed prediction S_u (4, Np, nz)."""
         # Envelope outputs y = c' xi (eqs. 7-8 for the slip angles, with the steer of the
         # step held in xi): c_x on the states, c_u (delta_f, channel 0) on the inputs.
         c_x = np.zeros((self._ns, NX))
@@ -386,17 +430,38 @@ class LinearMpc:
         c_x[1, [2, 3]] = 1.0, -self.vehicle.b / u             # alpha_r = beta - b r/u
         c_x[2, 3] = 1.0                                       # r
         c_x[3, 2] = 1.0                                       # beta
-        for j, steps in enumerate(self._env_steps):
-            Se_u = ((c_x[j] @ S_u[:, steps].reshape(NX, -1)).reshape(steps.size, nz)
-                    + self._Se_in[j])
-            row, n = self._env_rows[j]
-            A_z[row:row + n] = Se_u @ M
-            A_z[row + n:row + 2 * n] = A_z[row:row + n]
-        # q = 2 M' (S_u' Q (free response)): of the free e_y, e_psi and of u_prev.
-        return _Linearization(u=u, A_d=A_d, B_d=B_d, E_d=E_d,
-                              S_x=S_x.reshape(NX * Np, self._na), S_u=S_u, h=h, M=M,
-                              G_y=2.0 * M.T @ (W.T * self._sqrt_q),
-                              G_u=2.0 * M.T @ self._UQ_sum, c_x=c_x, A_z=A_z)
+        M, W, G_u, A_z = whiten(S_u, self._sqrt_q, self._H_in, self._G_amp, self._UQ_sum,
+                                c_x, self._env_of, self._env_step, self._env_up, self._env_lo,
+                                self._Se_in_rows, self._m)
+        return _Whitened(M=M, W=W, G_u=G_u, c_x=c_x, A_z=A_z)
+
+    def _ltv(self, u: float, xi: np.ndarray, kappa: np.ndarray) -> _LtvModel:
+        """The model of this tick, linearized along the previous plan's prediction.
+
+        The previous tick's predicted states and input plan, shifted by one step (the first
+        state replaced by the measured one, the last input held), or the measured state and
+        inputs held when there is no plan (after a reset).
+        """
+        p = self.params
+        Np = p.Np
+        x0, u_prev = xi[:NX], xi[NX:]
+        ub = np.zeros((Np, 3))
+        if self._traj is None:
+            xb = np.tile(x0, (Np, 1))
+            ub[:, self._ch_idx] = u_prev
+        else:
+            pred, plan = self._traj
+            xb = np.vstack([x0, pred[1:]])
+            ub[:-1, self._ch_idx] = plan[1:]
+            ub[-1, self._ch_idx] = plan[-1]
+        num_f, den_f, num_r, den_r = self._tire
+        Phi, Gam, free, S_u = ltv_predict(
+            xb, ub, x0, u_prev, kappa, u, self._veh, self._mu * p.front_capacity, self._mu,
+            num_f, den_f, num_r, den_r, p.tire_slope.x_max, p.Ts, self._ch_idx, self._U_in,
+            p.ltv_stride)
+        w = self._whiten(u, S_u)
+        return _LtvModel(u=u, Phi=Phi, Gam=Gam, S_u=S_u, free=free, M=w.M, W=w.W,
+                         G_u=w.G_u, c_x=w.c_x, A_z=w.A_z)
 
     def _csc(self, data: np.ndarray, idx: tuple[np.ndarray, np.ndarray],
              shape: tuple[int, int]) -> sp.csc_matrix:
@@ -466,7 +531,8 @@ class LinearMpc:
         if v_ref is not None:
             self._v_ref = v_ref
         self._hint = None
-        self._fill_schedule()
+        if not self._ltv_mode:
+            self._fill_schedule()
 
     def freeze_channel(self, channel: int, value: float | None) -> None:
         """Hold an input channel at a value (a stuck actuator), or release it.
@@ -521,6 +587,7 @@ class LinearMpc:
         for k, value in self._frozen.items():
             self._u_prev[k] = value
         self._plan: np.ndarray | None = None
+        self._traj: tuple[np.ndarray, np.ndarray] | None = None
         self._hint: int | None = None
         self._speed_ctrl.reset()
         for vec, vec0 in zip((self._q, self._l, self._u), self._qp_vectors0):
@@ -554,10 +621,11 @@ class LinearMpc:
                 raise ValueError('mu: must be positive')
             self._mu = float(mu)
         u = max(state.vx, p.u_min)
-        if self._relinearize_needed(u):
+        if self._ltv_mode:
+            self._ds = u * p.Ts
+        elif self._relinearize_needed(u):
             self._use(self._scheduled(u))
             self._push_matrices()
-        lin = self._lin
 
         proj = self.path.project(state.x, state.y, state.psi, self._hint, p.project_window)
         self._hint = proj.index
@@ -570,13 +638,22 @@ class LinearMpc:
                              self._u_prev])
 
         nz = self._nz
-        # Free response (no moves) of the states: initial state plus the previewed curvature.
-        free = (lin.S_x @ xi).reshape(NX, Np)
-        # Curvature response sum_{m<=n} h[:, m] kappa[n-m]: one product with the Toeplitz
-        # matrix of kappa.
-        self._kappa_pad[:Np] = kappa
-        free += lin.h @ self._kappa_pad[self._toeplitz]
-        self._q[:nz] = lin.G_y @ free[:2].ravel() + lin.G_u @ self._u_prev
+        if self._ltv_mode:
+            lin = self._ltv(u, xi, kappa)
+            self._use(lin)
+            self._push_matrices()
+            free = lin.free
+        else:
+            lin = self._lin
+            # Free response (no moves) of the states: initial state plus the previewed
+            # curvature, sum_{m<=n} h[:, m] kappa[n-m] as one product with the Toeplitz
+            # matrix of kappa.
+            free = (lin.S_x @ xi).reshape(NX, Np)
+            self._kappa_pad[:Np] = kappa
+            free += lin.h @ self._kappa_pad[self._toeplitz]
+        # q = 2 M' W' (sqrt_q free) + G_u u_prev: of the free e_y, e_psi and of u_prev.
+        self._q[:nz] = (2.0 * lin.M.T @ (lin.W.T @ (self._sqrt_q * free[:2].ravel()))
+                        + lin.G_u @ self._u_prev)
         bmax = beta_bound(p.beta_bound, self._mu, u)
         alpha_max = p.slip_max_per_mu * self._mu
         bounds = (alpha_max, alpha_max, p.yaw_rate_margin * self._mu * G / u, bmax)
@@ -631,6 +708,7 @@ class LinearMpc:
         self._plan = plan
         self._u_prev = u_cmd
 
+        self._traj = (predicted, plan)
         psi_p = prev.psi[Np + 1:]
         e_y_p = predicted[:, 0]
         predicted_xy = np.column_stack([prev.x[Np + 1:] - e_y_p * np.sin(psi_p),
@@ -657,7 +735,12 @@ class LinearMpc:
         lin = self._lin
         x = xi[:NX].copy()
         out = np.empty((self.params.Np, NX))
+        ch = list(self.channels)
         for i in range(self.params.Np):
-            x = lin.A_d @ x + lin.B_d @ plan[i] + lin.E_d * kappa[i]
+            if self._ltv_mode:
+                g = lin.Gam[i]
+                x = lin.Phi[i] @ x + g[:, ch] @ plan[i] + g[:, 3] * kappa[i] + g[:, 4]
+            else:
+                x = lin.A_d @ x + lin.B_d @ plan[i] + lin.E_d * kappa[i]
             out[i] = x
         return out

@@ -73,6 +73,26 @@ class SpeedParams:
 
 
 @dataclass(frozen=True)
+class TireSlope:
+    """The tire's eq. 9 secant-slope correction k per axle, for the LTV prediction.
+
+    ``k(x) = (1 + num . [x, x^2, ...]) / (1 + den . [x, x^2, ...])`` with x = |alpha| / mu,
+    fitted to the tire by ``scripts/fit_tire_slope --write``, which writes the same block into
+    the allocator's parameter file (both controllers see one tire).
+    """
+
+    front_num: tuple[float, ...] = ()
+    front_den: tuple[float, ...] = ()
+    rear_num: tuple[float, ...] = ()
+    rear_den: tuple[float, ...] = ()
+    x_max: float = 0.25       # rad, upper end of the fitted range of |alpha| / mu
+    source: str = ''          # command that produced the coefficients
+
+    def validate(self) -> None:
+        require(self.x_max > 0.0, 'x_max', 'must be positive')
+
+
+@dataclass(frozen=True)
 class MpcParams:
     """Horizons, weights, constraints and solver settings of the linear MPC.
 
@@ -106,9 +126,13 @@ class MpcParams:
     schedule_margin: float = 5.0
     project_window: float = 30.0
     solver: Literal['osqp', 'daqp'] = 'daqp'
+    prediction: Literal['linear', 'ltv'] = 'linear'
+    front_capacity: float = 1.0
+    ltv_stride: int = 1
     osqp: OsqpParams = field(default_factory=OsqpParams)
     daqp: DaqpParams = field(default_factory=DaqpParams)
     speed: SpeedParams = field(default_factory=SpeedParams)
+    tire_slope: TireSlope = field(default_factory=TireSlope)
 
     @property
     def Nc(self) -> int:
@@ -139,6 +163,10 @@ class MpcParams:
                 'must be positive (the spacing of the speed schedule)')
         require(self.schedule_margin >= 0.0, 'schedule_margin', 'must not be negative')
         require(self.project_window > 0.0, 'project_window', 'must be positive')
+        require(self.front_capacity > 0.0, 'front_capacity', 'must be positive')
+        require(self.ltv_stride >= 1, 'ltv_stride', 'must be >= 1')
+        require(self.prediction != 'ltv' or len(self.tire_slope.front_den) >= 1, 'tire_slope',
+                'the ltv prediction needs the eq. 9 fit (scripts/fit_tire_slope --write)')
 
 
 def default_mpc_file() -> Path:
