@@ -97,7 +97,7 @@ def test_invalid_yaml_in_a_parameters_file_exits_2_naming_the_line(script, tmp_p
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
-    assert lines[0].startswith(f'{script}: {params}: line 4, column 1: invalid YAML: expected')
+    assert lines[0].startswith(f'{script}: {params}:4:1: invalid YAML: expected')
 
 
 @pytest.mark.parametrize('tire', ['missing', 'a_directory'])
@@ -132,6 +132,16 @@ def test_a_bad_fault_schedule_parameter_exits_2_naming_the_fault_key(script, tmp
     assert proc.stderr.strip() == (
         f"{script}: {params}: {node}.ros__parameters.faults.motor_failures[0].wheel: expected "
         "one of ['fl', 'fr', 'rl', 'rr'], got 'rx'")
+
+
+def test_a_bad_environment_parameter_stops_the_plant_naming_the_key(tmp_path):
+    params = _params_file(tmp_path, 'arc_tvc_plant',
+                          'environment: "grade: {x: [0.0, 10.0], angle: [0.1]}"')
+    proc = _run('run_plant', '--params', str(params))
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        f'run_plant: {params}: arc_tvc_plant.ros__parameters.environment.grade.x: must have as '
+        'many points as angle (1), got 2')
 
 
 def test_a_split_mu_fault_without_its_split_line_stops_the_plant(tmp_path):

@@ -1,8 +1,9 @@
 """Faults during a run: killed and hung nodes, a killed recorder, interrupts, parallel domains.
 
 Each test starts the graph (most through ``scripts/run_sil``, as a user would), injects the
-fault and checks what the issue asks: detection, fallback, /diagnostics naming the node, the run
-marked failed with the reason, the bag closed (or recovered), and no process of the run left.
+fault and checks what docs/sil.md promises: detection, fallback, /diagnostics naming the node,
+the run marked failed with the reason, the bag closed (or recovered), and no process of the run
+left.
 """
 
 import json
@@ -20,7 +21,8 @@ import psutil
 import pytest
 from test_graph_stack import DETERMINISTIC, short_scenario
 
-from arc_tvc_plant import ros_common as rc
+from arc_tvc_ros import topics as tp
+from arc_tvc_ros.qos import diagnostics_qos
 from arc_tvc_sim.bag import (
     TRUNCATED_SUFFIX,
     compare_payloads,
@@ -41,7 +43,7 @@ MODULES = {'arc_tvc_mpc': 'arc_tvc_mpc.node', 'arc_tvc_allocator': 'arc_tvc_allo
            'arc_tvc_plant': 'arc_tvc_plant.node', 'arc_tvc_recorder': 'arc_tvc_sim.recorder'}
 ERROR = 2   # diagnostic_msgs/DiagnosticStatus.ERROR
 STALE = re.compile(r'(\S+) stale \(([0-9.]+) s since the last from (\S+)\)')
-"""The log line of a watchdog firing (ros_common.StepMonitor.set_stale)."""
+"""The log line of a watchdog firing (arc_tvc_ros.monitor.StepMonitor.set_stale)."""
 
 
 class SilRun:
@@ -143,10 +145,12 @@ def assert_bag_closed_and_complete(bag: Path, t_kill: int) -> None:
     assert max(times) > t_kill + 1_000_000_000
 
 
-def kill_mid_run(tmp_path: Path, node: str) -> tuple[Path, int, int, str]:
+def kill_mid_run(tmp_path: Path, node: str) -> tuple[Path, Path, int, dict]:
     """A 6 s realtime run of the short wet DLC with ``node`` SIGKILLed 2.4 s into it.
 
     (At the plant's progress line of 40 %: simulated time, which in realtime trails the wall.)
+    Checks that the run failed naming the killed node and that no process of it is left;
+    returns the run directory, its bag, the kill time [ns, wall] and the KPIs.
     """
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
@@ -155,14 +159,13 @@ def kill_mid_run(tmp_path: Path, node: str) -> tuple[Path, int, int, str]:
     t_kill = time.time_ns()
     os.kill(pid, signal.SIGKILL)
     code, err = run.finish()
-    return out, t_kill, code, err
+    kpis = assert_failed_run(out, code, err, f'{node} killed by SIGKILL')
+    assert_no_process_left(out)
+    return out, out / 'bag', t_kill, kpis
 
 
 def test_sigkill_of_the_mpc_in_realtime_falls_back_reports_it_and_fails_the_run(tmp_path):
-    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_mpc')
-    assert_failed_run(out, code, err, 'arc_tvc_mpc killed by SIGKILL')
-    assert_no_process_left(out)
-    bag = out / 'bag'
+    out, bag, t_kill, kpis = kill_mid_run(tmp_path, 'arc_tvc_mpc')
     assert_bag_closed_and_complete(bag, t_kill)
     # Detected within 3 MPC periods (+ the watchdog's own period of 10 ms and scheduling).
     allocator, plant = stale_lines(out, 'arc_tvc_allocator'), stale_lines(out, 'arc_tvc_plant')
@@ -188,10 +191,9 @@ def test_sigkill_of_the_mpc_in_realtime_falls_back_reports_it_and_fails_the_run(
     last_fresh = max(t for t, value in stale if value == 'false')
     t_err = min(t for t, value in stale if value == 'true' and t > last_fresh)
     wheel = [m for _, t, m in read_messages(bag, ['/control/wheel_command']) if t > t_err]
-    assert wheel and all(m.mz_demand == 0.0 and m.fx_demand == 0.0 for m in wheel)
+    assert wheel and all(m.delta_mz == 0.0 and m.fx_demand == 0.0 for m in wheel)
     last = [m for _, _, m in read_messages(bag, ['/vehicle/state'])][-1]
     assert abs(last.delta_f) < 1e-3 and abs(last.gamma_r) < 1e-3
-    kpis = json.loads((out / 'kpis.json').read_text())
     # The last episode runs from the kill to the end; a loaded machine adds short ones (a late
     # MPC step) before it.
     for level in ('allocator:stale control/yaw_moment', 'plant:stale control/steering'):
@@ -201,10 +203,7 @@ def test_sigkill_of_the_mpc_in_realtime_falls_back_reports_it_and_fails_the_run(
 
 def test_sigkill_of_the_allocator_in_realtime_makes_the_plant_coast_and_fails_the_run(
         tmp_path):
-    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_allocator')
-    assert_failed_run(out, code, err, 'arc_tvc_allocator killed by SIGKILL')
-    assert_no_process_left(out)
-    bag = out / 'bag'
+    out, bag, t_kill, kpis = kill_mid_run(tmp_path, 'arc_tvc_allocator')
     assert_bag_closed_and_complete(bag, t_kill)
     plant = stale_lines(out, 'arc_tvc_plant')
     print(f'detection age: plant {plant}')
@@ -214,22 +213,23 @@ def test_sigkill_of_the_allocator_in_realtime_makes_the_plant_coast_and_fails_th
               if s.level == ERROR]
     assert errors and 'control/wheel_command (from arc_tvc_allocator)' in errors[-1]
     # Coasting: zero motor torque; the MPC kept steering.
-    last = [m for _, _, m in read_messages(bag, ['/vehicle/state'])][-1]
-    assert max(abs(t) for t in last.truth.motor_torque) < 1.0
+    last = [m for _, _, m in read_messages(bag, ['/vehicle/truth'])][-1]
+    assert max(abs(t) for t in last.motor_torque) < 1.0
     steer_after = [t for _, t, _ in read_messages(bag, ['/control/steering']) if t > t_kill]
     assert len(steer_after) > 50
 
 
 def test_sigkill_of_the_plant_in_realtime_stops_the_controllers_and_fails_the_run(tmp_path):
-    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_plant')
-    assert_failed_run(out, code, err, 'arc_tvc_plant killed by SIGKILL')
-    assert_no_process_left(out)
-    bag = out / 'bag'
+    out, bag, t_kill, kpis = kill_mid_run(tmp_path, 'arc_tvc_plant')
     assert is_finished(bag)
     diag = diagnostics_after(bag, t_kill)
     for node in ('arc_tvc_mpc', 'arc_tvc_allocator'):
         errors = [s.message for s in diag[node] if s.level == ERROR]
         assert errors and 'vehicle/state (from arc_tvc_plant)' in errors[-1], node
+        # Detected 3 state periods (30 ms) after the last state, plus the timer's dispatch.
+        age, source = stale_lines(out, node)['vehicle/state']
+        print(f'{node}: dead plant detected {age * 1e3:.1f} ms after its last state')
+        assert source == 'arc_tvc_plant' and 0.03 <= age < 0.045, node
     # No command computed on a stale state: none is stamped after the last state.
     last_state = max(m.header.stamp.sec * 10 ** 9 + m.header.stamp.nanosec
                      for _, _, m in read_messages(bag, ['/vehicle/state']))
@@ -247,18 +247,15 @@ def test_a_hung_mpc_in_lockstep_fails_the_run_within_the_timeout_naming_it(tmp_p
     code, err = run.finish()
     elapsed = time.monotonic() - stopped
     print(f'failed {elapsed:.2f} s after the MPC stopped (timeout 2 s)')
-    kpis = assert_failed_run(out, code, err, 'within 2 s (publishers: ')
-    assert 'arc_tvc_mpc' in kpis['failure']
+    kpis = assert_failed_run(out, code, err, 'no control/steering (publishers: arc_tvc_mpc)')
+    assert 'within 2 s' in kpis['failure']
     assert 2.0 <= elapsed < 2.0 + 5.0
     assert_no_process_left(out)
 
 
 def test_sigkill_of_the_recorder_loses_at_most_about_a_second_and_the_bag_is_recovered(
         tmp_path):
-    out, t_kill, code, err = kill_mid_run(tmp_path, 'arc_tvc_recorder')
-    assert_failed_run(out, code, err, 'arc_tvc_recorder killed by SIGKILL')
-    assert_no_process_left(out)
-    bag = out / 'bag'
+    out, bag, t_kill, kpis = kill_mid_run(tmp_path, 'arc_tvc_recorder')
     assert (bag / f'bag.mcap{TRUNCATED_SUFFIX}').is_file()
     assert is_finished(bag)
     meta = read_metadata(bag)
@@ -282,6 +279,108 @@ def test_sigkill_of_the_recorder_loses_at_most_about_a_second_and_the_bag_is_rec
     assert proc.returncode == 0, proc.stderr
     assert f'{meta["message_count"]} messages kept' in proc.stdout
     assert payloads(again) == payloads(bag)
+
+
+def test_a_recorder_hung_for_2_s_loses_nothing_the_writers_keep_it(tmp_path):
+    """SIGSTOP of the recorder for 2 s of a realtime run: nothing is lost.
+
+    The writers' histories (1000 samples, 10 s of a 100 Hz topic) hold what it missed, and it
+    records all of it once resumed.
+    """
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
+    run.wait_for(' 20.0 % of')
+    pid = run.pid('arc_tvc_recorder')
+    os.kill(pid, signal.SIGSTOP)
+    time.sleep(2.0)
+    os.kill(pid, signal.SIGCONT)
+    code, err = run.finish()
+    assert code == 0, err
+    status = json.loads((out / 'status.json').read_text())
+    assert status['status'] == 'completed'
+    assert status['data_gaps'] == {}
+    assert_no_process_left(out)
+
+
+def test_a_recorder_hung_longer_than_the_writers_history_fails_the_run_naming_the_gap(
+        tmp_path):
+    """SIGSTOP of the recorder for 12 s of a realtime run: the run fails naming the gaps.
+
+    Beyond the writers' 10 s of history the bag loses about 2 s of the 100 Hz topics; the gaps
+    are in status.json, kpis.json and the report.
+    """
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 16.0)), '--mode', 'realtime')
+    run.wait_for(' 10.0 % of')
+    pid = run.pid('arc_tvc_recorder')
+    os.kill(pid, signal.SIGSTOP)
+    time.sleep(12.0)
+    os.kill(pid, signal.SIGCONT)
+    code, err = run.finish()
+    kpis = assert_failed_run(out, code, err, 'data gap over 0.1 s in the recorded ')
+    gaps = kpis['data_gaps']
+    print('gaps after a 12 s stop: ' + ', '.join(f'{t} {g["longest_s"]:.2f} s'
+                                                    for t, g in gaps.items()))
+    status = json.loads((out / 'status.json').read_text())
+    assert status['data_gaps'] == gaps
+    for topic in (tp.STATE, tp.TRUTH, tp.WHEEL_COMMAND):
+        assert 0.5 < gaps[topic]['longest_s'] < 12.0, topic
+        assert gaps[topic]['count'] >= 1
+    report = (out / 'report.md').read_text()
+    assert f'data gap: {tp.STATE}: ' in report
+    assert_no_process_left(out)
+
+
+def test_after_a_2_s_stall_the_mpc_skips_its_backlog_and_no_old_command_reaches_the_plant(
+        tmp_path):
+    """SIGSTOP of the MPC for 2 s of a realtime run, then SIGCONT.
+
+    The states queued meanwhile are older than their maximum age (stale_periods x 10 ms) and
+    are passed over; the MPC steps on fresh states only, so every steering command it sends
+    answers a state at most 3 MPC periods older than the newest one the recorder had then.
+    """
+    out = tmp_path / 'run'
+    run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
+    run.wait_for(' 30.0 % of')
+    pid = run.pid('arc_tvc_mpc')
+    os.kill(pid, signal.SIGSTOP)
+    time.sleep(2.0)
+    os.kill(pid, signal.SIGCONT)
+    code, err = run.finish()
+    newest, ages = 0, []
+    for topic, _, msg in read_messages(out / 'bag', ['/vehicle/state', '/control/steering']):
+        stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if topic == '/vehicle/state':
+            newest = max(newest, stamp)
+        else:
+            ages.append((newest - stamp) * 1e-9)
+    print(f'{len(ages)} steering commands, the oldest {max(ages):.3f} s behind the newest state')
+    assert max(ages) <= 0.06 + 1e-9
+    kpis = json.loads((out / 'kpis.json').read_text())
+    skipped = kpis['rejected_inputs']['mpc'].get('vehicle/state.header.stamp:expired', 0)
+    assert skipped > 100, kpis['rejected_inputs']
+    # The MPC was silent for 2 s: the run is not a result, and says where.
+    assert code == 1, err
+    assert 'control/yaw_moment' in kpis['failure']
+    assert_no_process_left(out)
+
+
+def test_a_report_step_that_raises_leaves_the_run_failed_with_its_reason(tmp_path, monkeypatch):
+    """status.json is final even when the report of the bag raises; the exception goes on."""
+    from arc_tvc_sim import sil
+
+    def broken(*args, **kwargs):
+        raise RuntimeError('the report broke')
+
+    monkeypatch.setattr(sil, 'report_bag', broken)
+    out = tmp_path / 'run'
+    with pytest.raises(RuntimeError, match='the report broke'):
+        sil.run_sil(str(short_scenario(tmp_path, 1.0)), CONFIG, 'lockstep', out,
+                    show=lambda _: None)
+    status = json.loads((out / 'status.json').read_text())
+    assert status['status'] == 'failed'
+    assert status['reason'] == 'the report of the bag failed: RuntimeError: the report broke'
+    assert is_finished(out / 'bag')
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
@@ -385,8 +484,8 @@ def test_a_recorder_that_lags_at_the_end_still_gets_every_message(tmp_path):
         threading.Timer(0.5, os.kill, (graph.children['arc_tvc_recorder'].proc.pid,
                                        signal.SIGCONT)).start()
     counts = {t: len(v) for t, v in payloads(tmp_path / 'bag').items()}
-    assert counts[rc.STATE] == 200 and counts[rc.WHEEL_COMMAND] == 200
-    assert counts[rc.STEERING] == 100 and counts[rc.MPC_STATUS] == 100
+    assert counts[tp.STATE] == 200 and counts[tp.WHEEL_COMMAND] == 200
+    assert counts[tp.STEERING] == 100 and counts[tp.MPC_STATUS] == 100
 
 
 def test_bag_faults_count_rejections_per_field_and_kind_and_watchdog_episodes(
@@ -394,18 +493,18 @@ def test_bag_faults_count_rejections_per_field_and_kind_and_watchdog_episodes(
     """A bag written by hand with the /diagnostics a realtime plant publishes."""
     from rosbags.typesys import Stores, get_typestore
 
-    from arc_tvc_sim.bag import BagWriter, bag_faults
-    from arc_tvc_sim.recorder import message_definitions, qos_yaml
+    from arc_tvc_sim.bag import BagWriter, bag_faults, qos_dict
+    from arc_tvc_sim.recorder import message_definitions, type_hash
 
     kind = 'diagnostic_msgs/msg/DiagnosticArray'
     store = get_typestore(Stores.ROS2_JAZZY)
     types = store.types
     bag = BagWriter(tmp_path / 'bag', 1024, {})
     cid = bag.add_topic('/diagnostics', kind, message_definitions([kind])[kind],
-                        qos_yaml(rc.diagnostics_qos()))
+                        [qos_dict(diagnostics_qos())], type_hash(kind))
 
     def diagnostics(t_s: float, stale: str, rejected: dict[str, int]) -> None:
-        values = [('steps', '1'), (f'stale/{rc.STEERING}', stale)]
+        values = [('steps', '1'), (f'stale/{tp.STEERING}', stale)]
         values += [(f'rejected/{k}', str(v)) for k, v in rejected.items()]
         status = types['diagnostic_msgs/msg/DiagnosticStatus'](
             level=0, name='arc_tvc_plant', message='', hardware_id='arc_tvc',
@@ -417,11 +516,11 @@ def test_bag_faults_count_rejections_per_field_and_kind_and_watchdog_episodes(
 
     diagnostics(0.0, 'true', {})   # not yet received: start-up, no fallback
     diagnostics(1.0, 'false', {})
-    kinds = {rc.STEERING: 3, f'{rc.STEERING}/delta_f:nonfinite': 1,
-             f'{rc.STEERING}/delta_f:out_of_range': 1, f'{rc.STEERING}/header.stamp:stamp_old': 1}
+    kinds = {tp.STEERING: 3, f'{tp.STEERING}/delta_f:nonfinite': 1,
+             f'{tp.STEERING}/delta_f:out_of_range': 1, f'{tp.STEERING}/header.stamp:stamp_old': 1}
     diagnostics(1.5, 'true', kinds)
     diagnostics(1.75, 'false', kinds)
-    kinds = {**kinds, rc.STEERING: 4, f'{rc.STEERING}/delta_f:nonfinite': 2}
+    kinds = {**kinds, tp.STEERING: 4, f'{tp.STEERING}/delta_f:nonfinite': 2}
     diagnostics(3.0, 'true', kinds)
     diagnostics(4.0, 'true', kinds)
     bag.close()

@@ -2,277 +2,238 @@
 
 ``lockstep``: steps on every vehicle state whose stamp falls on an MPC period and publishes
 steering, camber, yaw-moment demand and status stamped like that state. ``realtime``: steps on
-the arrival of the first state one MPC period after the state of its last step.
+the arrival of the first state one MPC period after the state of its last step. ``outputs``
+leaves any of its channels to an outside node; a new reference path from a planner is prepared
+in a worker thread and swapped in between two steps. The schedule is
+``arc_tvc_core.schedule``'s; this file converts messages.
 """
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import math
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 
-import numpy as np
-from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
-from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
-from rclpy.node import Node
-from std_msgs.msg import Header
+from rclpy.clock import Clock, ClockType
+from rclpy.serialization import deserialize_message
 
-from arc_tvc_mpc.core.mpc import CONFIGS, LinearMpc, MpcResult, MpcState
+from arc_tvc_core.config import require
+from arc_tvc_core.configs import CONFIGS, DELTA_F, DELTA_MZ, GAMMA_R
+from arc_tvc_core.faults import FaultManager
+from arc_tvc_core.path import ReferencePath, dlc_path, read_path_csv
+from arc_tvc_core.schedule import CAMBER, STEERING, YAW_MOMENT, Schedule
+from arc_tvc_core.validate import (
+    Reason,
+)
+from arc_tvc_core.vehicle import load_vehicle
+from arc_tvc_mpc.core.mpc import LinearMpc, PreparedPath
 from arc_tvc_mpc.core.params import load_mpc_params
-from arc_tvc_mpc.core.reference import ReferencePath, dlc_path
 from arc_tvc_msgs.msg import (
     CamberCommand,
     MpcStatus,
     SteeringCommand,
+    Trajectory,
     VehicleState,
     YawMomentDemand,
 )
-from arc_tvc_plant import ros_common as rc
-from arc_tvc_plant.core.config import ConfigError, require
-from arc_tvc_plant.core.faults import FaultManager
-from arc_tvc_plant.core.validate import (
-    PATH_FRAME,
-    STATE_FRAME,
-    StampGuard,
-    frame_reason,
-    path_reason,
-    state_reason,
-)
-from arc_tvc_plant.core.vehicle import load_vehicle
+from arc_tvc_ros import convert, topics
+from arc_tvc_ros.gate import QosMismatches
+from arc_tvc_ros.inputs import StateInput
+from arc_tvc_ros.lifecycle import GraphNode
+from arc_tvc_ros.monitor import wall
+from arc_tvc_ros.params import LoopParams, parse_faults
+from arc_tvc_ros.params import describe as d
+from arc_tvc_ros.qos import path_qos, reliable
+from arc_tvc_ros.runtime import run_node
 
-d = rc.describe
-
-CAMBER = 1
-"""Input channel of the rear camber (LinearMpc.freeze_channel numbering)."""
+OUTPUTS = (STEERING, CAMBER, YAW_MOMENT)
+"""The MPC's command channels, and the input channel each one carries."""
+_CHANNEL = {STEERING: DELTA_F, CAMBER: GAMMA_R, YAW_MOMENT: DELTA_MZ}
 
 
 @dataclass(frozen=True)
-class MpcNodeParams:
+class MpcNodeParams(LoopParams):
     """ROS parameters of the MPC node (graph.py writes them from the scenario file)."""
 
-    mode: str = d('lockstep or realtime', 'lockstep')
     config: str = d('actuator configuration: afs, afs_ac, afs_tvc or afs_tvc_ac', 'afs_tvc_ac')
-    speed: float = d('reference speed [m/s] stored on the path', 140.0 / 3.6)
-    path: str = d('reference: "dlc", "topic" (planning/path) or a CSV file x,y[,v]', 'dlc')
-    mpc_hz: float = d('MPC rate [Hz]', 50.0)
-    tick_hz: float = d('state rate = lockstep tick [Hz]', 100.0)
+    speed: float = d('reference speed [m/s] of a path without one (dlc, a nav_msgs/Path)',
+                     140.0 / 3.6)
+    path: str = d('reference: "dlc", "topic" (planning/trajectory or planning/path from a '
+                  'planner) or a CSV file x,y[,v]', 'dlc')
+    outputs: tuple[str, ...] = d('channels it publishes (steering, camber, yaw_moment); '
+                                 'the others are left to outside nodes', OUTPUTS)
     mpc_file: str = d('mpc.yaml (empty: the shipped one)', '')
-    vehicle_file: str = d('vehicle.yaml (empty: the shipped one)', '')
-    delta_max: float = d('steer limit override [rad] (0: vehicle file)', 0.0)
-    delta_rate_max: float = d('steer rate limit override [rad/s] (0: vehicle file)', 0.0)
-    gamma_max: float = d('camber limit override [rad] (0: vehicle file)', 0.0)
-    gamma_rate_max: float = d('camber rate limit override [rad/s] (0: vehicle file)', 0.0)
-    observers: int = d('extra subscribers (recorders) each output must have before start', 0)
-    stale_periods: float = d('realtime: a state older than this many periods is stale', 3.0)
-    deadline_factor: float = d('realtime: QoS deadline = factor x period', 2.0)
-    sched_priority: int = d(rc.SCHED_PRIORITY_TEXT, 0)
-    executor: str = d(rc.EXECUTOR_TEXT, 'events')
-    faults: str = d(rc.FAULTS_TEXT, '')
 
     def validate(self) -> None:
-        rc.check_mode(self.mode)
-        rc.check_sched_priority(self.sched_priority, self.mode)
-        rc.check_executor(self.executor)
-        rc.parse_faults(self.faults)
+        super().validate()
         require(self.config in CONFIGS, 'config', f'expected one of {list(CONFIGS)}')
         require(self.speed > 0.0, 'speed', 'must be positive')
-        for name in ('mpc_hz', 'tick_hz', 'stale_periods', 'deadline_factor'):
-            require(getattr(self, name) > 0.0, name, 'must be positive')
-        ratio = self.tick_hz / self.mpc_hz
-        require(abs(ratio - round(ratio)) < 1e-9, 'mpc_hz', 'must divide tick_hz')
-        for name in ('delta_max', 'delta_rate_max', 'gamma_max', 'gamma_rate_max'):
-            require(getattr(self, name) >= 0.0, name, 'must not be negative')
-        require(self.observers >= 0, 'observers', 'must not be negative')
+        unknown = sorted(set(self.outputs) - set(OUTPUTS))
+        require(not unknown, 'outputs', f'unknown channel {unknown[:1]} (known: '
+                f'{", ".join(OUTPUTS)})')
 
 
-def read_path_file(file: str, speed: float) -> ReferencePath:
-    """Polyline CSV with columns x, y[, v] (v default: ``speed``)."""
-    try:
-        with open(file) as handle:
-            rows = list(csv.DictReader(handle))
-        x = np.array([float(r['x']) for r in rows])
-        y = np.array([float(r['y']) for r in rows])
-        v = (np.array([float(r['v']) for r in rows]) if rows and 'v' in rows[0]
-             else np.full(len(x), speed))
-    except (OSError, KeyError, ValueError) as exc:
-        raise ConfigError(file, 'path', f'cannot read a polyline x,y[,v] ({exc})') from exc
-    return ReferencePath(x, y, v)
-
-
-def path_message(path: ReferencePath, header: Header) -> Path:
-    """nav_msgs/Path of the reference points (map frame)."""
-    s = path.s
-    prev = path.preview(s)
-    msg = Path(header=header)
-    for x, y, psi in zip(prev.x, prev.y, prev.psi):
-        pose = PoseStamped(header=header)
-        pose.pose.position.x = float(x)
-        pose.pose.position.y = float(y)
-        pose.pose.orientation.z = math.sin(0.5 * psi)
-        pose.pose.orientation.w = math.cos(0.5 * psi)
-        msg.poses.append(pose)
-    return msg
-
-
-class MpcNode(Node):
+class MpcNode(GraphNode):
     def __init__(self) -> None:
-        super().__init__('arc_tvc_mpc')
-        self.p = p = rc.read_parameters(self, MpcNodeParams)
-        vehicle = load_vehicle(p.vehicle_file or None)
-        overrides = {name: getattr(p, name) for name in ('delta_max', 'delta_rate_max',
-                                                          'gamma_max', 'gamma_rate_max')
-                     if getattr(p, name) > 0.0}
-        self.vehicle = dataclasses.replace(vehicle, **overrides)
+        super().__init__('arc_tvc_mpc', MpcNodeParams)
+        p = self.p
+        self.vehicle = load_vehicle(p.vehicle_file or None)
         self.params = dataclasses.replace(load_mpc_params(p.mpc_file or None),
                                           Ts=1.0 / p.mpc_hz)
-        self.tick_ns = rc.period_ns(p.tick_hz)
-        self.mpc_ns = rc.period_ns(p.mpc_hz)
+        self.schedule = Schedule(p.rates())
         self.mpc: LinearMpc | None = None
+        self.own_path: ReferencePath | None = None
+        if p.path != 'topic':
+            self.own_path = (dlc_path(speed=p.speed) if p.path == 'dlc'
+                             else read_path_csv(p.path, p.speed, key='path'))
+            self.mpc = LinearMpc(self.params, self.vehicle, p.config, self.own_path)
         # What the car's fault manager tells the MPC: the stuck camber angle, once.
-        self.fault_manager = FaultManager(rc.parse_faults(p.faults))
-        self.lockstep = p.mode == 'lockstep'
-        period = 1.0 / p.mpc_hz
-        self.monitor = rc.StepMonitor(self, period, self._stamp)
-        # Models linearized in a step (speeds off the precomputed schedule): each costs ~0.5 ms.
-        self.monitor.extra = lambda: ([] if self.mpc is None else
-                                      [('schedule_misses', f'{self.mpc.schedule_misses}')])
-        misses = self.monitor.count_deadline
-        dl = 0.0 if self.lockstep else p.deadline_factor * period
-
-        def pub(cls, topic, deadline=dl):
-            ev = (PublisherEventCallbacks(deadline=misses(topic)) if deadline > 0.0
-                  else None)
-            return self.create_publisher(cls, topic, rc.reliable(rc.DEPTH, deadline),
-                                         event_callbacks=ev)
-
-        self.pub_steer = pub(SteeringCommand, rc.STEERING)
-        self.pub_camber = pub(CamberCommand, rc.CAMBER)
-        self.pub_mz = pub(YawMomentDemand, rc.YAW_MOMENT)
-        self.pub_status = pub(MpcStatus, rc.MPC_STATUS, 0.0)
-        state_dl = 0.0 if self.lockstep else p.deadline_factor / p.tick_hz
-        self.sub_state = self.create_subscription(
-            VehicleState, rc.STATE, self._on_state, rc.reliable(rc.DEPTH, state_dl),
-            event_callbacks=(SubscriptionEventCallbacks(deadline=misses(rc.STATE))
-                             if state_dl > 0.0 else None))
-        self.latest_wall: float | None = None
+        self.fault_manager = FaultManager(parse_faults(p.faults))
+        # Channels of the configuration left to outside nodes: held at what the car measures.
+        self.held = [_CHANNEL[c] for c in OUTPUTS if c not in p.outputs]
         self.stepped_ns: int | None = None
-        self.state_guard = StampGuard(self.tick_ns)
-        self.clock = rc.ControllerClock(self, self.lockstep)
-        self.step_header = Header(frame_id='map')
+        self.step_stamp = convert.to_stamp(0)
         self._predicted = Path()
-        endpoints = [(self.pub_steer, 1 + p.observers), (self.pub_camber, 1 + p.observers),
-                     (self.pub_mz, 1 + p.observers), (self.pub_status, p.observers),
-                     (self.sub_state, 1)]
-        endpoints += [(x, p.observers) for x in self.monitor.publishers]
+        self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix='path')
+        self._job: Future | None = None
+        self._pending: tuple[bytes, type] | None = None
+        self._last_raw = b''
+
+    def configure(self) -> None:
+        p = self.p
+        period = 1.0 / p.mpc_hz
+        mon = self.monitored(period, lambda: self.step_stamp)
+        # Models linearized in a step (speeds off the precomputed schedule): each costs ~0.5 ms.
+        mon.extra = lambda: ([] if self.mpc is None else
+                             [('schedule_misses', f'{self.mpc.schedule_misses}')])
+        dl = 0.0 if p.lockstep else p.deadline_factor * period
+        self.pubs = {c: self.output(cls, topic, dl) for c, cls, topic in (
+            (STEERING, SteeringCommand, topics.STEERING),
+            (CAMBER, CamberCommand, topics.CAMBER),
+            (YAW_MOMENT, YawMomentDemand, topics.YAW_MOMENT)) if c in p.outputs}
+        self.pub_status = self.output(MpcStatus, topics.MPC_STATUS)
+        state_dl = 0.0 if p.lockstep else p.deadline_factor / p.allocator_hz
+        self.state_sub = self.input(VehicleState, topics.STATE, self._on_state, state_dl)
+        self.state_input = StateInput(self, mon, self.schedule.tick_ns, self.vehicle,
+                                      self.p.max_age_ns(1.0 / self.p.allocator_hz))
         if p.path == 'topic':
-            self.create_subscription(Path, rc.PATH, self._on_path, rc.path_qos())
+            # Volatile and latched readers: a planner may publish either way.
+            for cls, topic in ((Path, topics.PATH), (Trajectory, topics.TRAJECTORY)):
+                for latched in (False, True):
+                    self.create_subscription(
+                        cls, topic, lambda raw, c=cls: self._on_path(raw, c),
+                        path_qos() if latched else reliable(1), raw=True,
+                        event_callbacks=QosMismatches.paired())
+            self.create_timer(0.02, self._take_path, clock=Clock(
+                clock_type=ClockType.STEADY_TIME))
         else:
-            path = (dlc_path(speed=p.speed) if p.path == 'dlc'
-                    else read_path_file(p.path, p.speed))
-            self._set_path(path)
-            self.pub_path = self.create_publisher(Path, rc.PATH, rc.path_qos())
-            self.pub_path.publish(path_message(path, Header(frame_id='map')))
-        self.gate = rc.StartGate(self, endpoints, self._start,
-                                 condition=lambda: self.mpc is not None)
+            self.pub_path = self.output(Path, topics.PATH, latched=True)
+            self.pub_trajectory = self.output(Trajectory, topics.TRAJECTORY, latched=True)
 
-    def _stamp(self):
-        return self.step_header.stamp
+    def start_condition(self) -> bool:
+        return self.mpc is not None
 
-    def _set_path(self, path: ReferencePath) -> None:
-        # A new path keeps the MPC's inputs, warm start and models (a replanner sends many).
-        if self.mpc is not None:
-            self.mpc.set_path(path)
+    def activate(self) -> None:
+        if self.own_path is not None:
+            self.pub_path.publish(convert.path_message(self.own_path))
+            self.pub_trajectory.publish(convert.trajectory_message(self.own_path))
+        if not self.p.lockstep:
+            self.monitor.watch(topics.STATE, self.p.stale_periods / self.p.allocator_hz,
+                               lambda: self.state_input.wall)
+
+    # -- a path from a planner: prepared off the control step ------------------------------
+
+    def _on_path(self, raw: bytes, cls: type) -> None:
+        if raw == self._last_raw:       # the same path again (or from the latched reader)
             return
-        self.mpc = LinearMpc(self.params, self.vehicle, self.p.config, path)
+        self._last_raw = raw
+        self._pending = (raw, cls)      # only the newest one waits
+        self._take_path()
 
-    def _on_path(self, msg: Path) -> None:
-        # A rejected path leaves the one followed so far (or none: no step before a valid one).
-        x = np.array([pose.pose.position.x for pose in msg.poses])
-        y = np.array([pose.pose.position.y for pose in msg.poses])
-        reason = path_reason(x, y) or frame_reason(msg.header.frame_id, PATH_FRAME)
+    def _take_path(self) -> None:
+        """Swap in a prepared path (between two steps), and start preparing the newest one."""
+        if self._job is not None and self._job.done():
+            (topic, reason, mpc, prepared), self._job = self._job.result(), None
+            if reason:
+                # A rejected path leaves the one followed so far (or none: no step yet).
+                self.monitor.reject(topic, reason)
+            else:
+                self.mpc = self.mpc or mpc
+                self.mpc.use_path(prepared)
+                self.get_logger().info(f'{topic}: following a path of '
+                                       f'{prepared.path.length:.1f} m')
+        if self._job is None and self._pending is not None:
+            raw, cls = self._pending
+            self._pending = None
+            self._job = self._worker.submit(self._prepare, raw, cls, self.mpc)
+
+    def _prepare(self, raw: bytes, cls: type, mpc: LinearMpc | None
+                 ) -> tuple[str, Reason | None, LinearMpc | None, PreparedPath | None]:
+        """In the worker: (topic, rejection, the MPC, the path made ready for it)."""
+        topic = topics.TRAJECTORY if cls is Trajectory else topics.PATH
+        reason, path = convert.path_reference(deserialize_message(raw, cls), self.p.speed)
         if reason:
-            self.monitor.reject(rc.PATH, reason)
-            return
-        path = ReferencePath(x, y, np.full(len(x), self.p.speed))
-        self._set_path(path)
-        self.get_logger().info(f'{rc.PATH}: following a path of {path.length:.1f} m')
+            return topic, reason, None, None
+        mpc = mpc or LinearMpc(self.params, self.vehicle, self.p.config, path)
+        return topic, None, mpc, mpc.prepare_path(path)
 
-    def _start(self) -> None:
-        if not self.lockstep:
-            self.monitor.watchdogs[rc.STATE] = (self.p.stale_periods / self.p.tick_hz,
-                                                lambda: self.latest_wall)
+    # -- control ---------------------------------------------------------------------------
 
     def _on_state(self, msg: VehicleState) -> None:
-        stamp = rc.stamp_ns(msg.header)
-        reason = (state_reason(rc.state_fields(msg), self.vehicle.delta_max,
-                               self.vehicle.gamma_max)
-                  or frame_reason(msg.header.frame_id, STATE_FRAME)
-                  or self.state_guard.reason(stamp, self.clock.now()))
-        if reason:
-            self.monitor.reject(rc.STATE, reason)
+        if not self.active:
             return
-        self.state_guard.accept(stamp)
-        self.clock.observe(stamp)
-        self.latest_wall = rc.wall()
-        if self.lockstep:
-            if stamp % self.mpc_ns == 0:
-                self._step(msg)
+        accepted = self.state_input.accept(msg)
+        if accepted is None:
             return
+        stamp, m = accepted
+        self._take_path()
+        if self.p.lockstep:
+            # A state published again (the plant's republish) is not stepped on twice.
+            if self.schedule.mpc_stamp(stamp) and stamp != self.stepped_ns:
+                self.stepped_ns = stamp
+                self._step(m, stamp)
+            return
+        stamp, m = self.newest(self.state_sub, self.state_input.accept, accepted)
         # A state ends its watchdog's fallback (no step) at once, not at the next 1 Hz check.
-        self.monitor.set_stale(rc.STATE, False, 0.0)
-        if self.gate.ready and (self.stepped_ns is None
-                                  or stamp - self.stepped_ns >= self.mpc_ns - self.tick_ns // 2):
+        self.monitor.set_stale(topics.STATE, False, 0.0)
+        if self.schedule.mpc_due(stamp, self.stepped_ns):
             # Stepping on arrival, not on a timer of our own, spares the state a wait of up to
             # one period; with no new state there is no step (a command computed on an old
             # state would act on a car that has moved on).
             self.stepped_ns = stamp
-            self._step(msg)
+            self._step(m, stamp)
 
-    def _step(self, msg: VehicleState) -> None:
+    def _step(self, m, stamp: int) -> None:
         if self.mpc is None:
             self.get_logger().warn('no reference path yet: step skipped',
                                    throttle_duration_sec=1.0)
             return
-        start = rc.wall()
-        hold = self.fault_manager.camber_hold(rc.stamp_ns(msg.header) * 1e-9, msg.gamma_r)
-        if hold is not None and CAMBER in self.mpc.channels:
-            self.mpc.freeze_channel(CAMBER, hold)      # the hold survives later paths
-        state = MpcState(x=msg.x, y=msg.y, psi=msg.yaw, vx=msg.vx, vy=msg.vy, r=msg.yaw_rate)
-        result = self.mpc.step(state, mu=msg.mu_estimate)
-        header = Header(stamp=msg.header.stamp, frame_id='base_link')
-        self.step_header = header
-        self.pub_steer.publish(SteeringCommand(header=header, delta_f=result.delta_f))
-        self.pub_camber.publish(CamberCommand(header=header, gamma_r=result.gamma_r))
-        self.pub_mz.publish(YawMomentDemand(header=header, delta_mz=result.delta_mz,
-                                            fx_demand=result.fx_demand))
-        self.pub_status.publish(self._status(result, msg.header.stamp))
-        self.monitor.record(rc.wall() - start, msg.header.stamp)
-
-    def _status(self, r: MpcResult, stamp) -> MpcStatus:
-        header = Header(stamp=stamp, frame_id='map')
-        # One Path object reused: building 50 PoseStamped per step cost ~0.5 ms.
-        path = self._predicted
-        if len(path.poses) != len(r.predicted_xy):
-            path.poses = [PoseStamped() for _ in r.predicted_xy]
-            for pose in path.poses:
-                pose.pose.orientation.w = 1.0
-        path.header = header
-        for pose, (x, y) in zip(path.poses, r.predicted_xy.tolist()):
-            pose.header = header
-            pose.pose.position.x = x
-            pose.pose.position.y = y
-        return MpcStatus(header=header, config=self.p.config, solver_status=r.status,
-                         solved=r.solved, fallback=r.fallback, iterations=r.iterations,
-                         solve_time=r.solve_time_s, slack=r.slack, beta_bound=r.beta_bound,
-                         e_y=r.e_y, e_psi=r.e_psi, predicted_path=path,
-                         predicted_beta=r.predicted[:, 2].tolist(),
-                         predicted_yaw_rate=r.predicted[:, 3].tolist())
+        start = wall()
+        hold = self.fault_manager.camber_hold(m.t, m.gamma_r)
+        if hold is not None and GAMMA_R in self.mpc.channels:
+            self.mpc.freeze_channel(GAMMA_R, hold)      # the hold survives later paths
+        measured = {DELTA_F: m.delta_f, GAMMA_R: m.gamma_r, DELTA_MZ: 0.0}
+        for channel in self.held:
+            if channel in self.mpc.channels:
+                self.mpc.freeze_channel(channel, measured[channel])
+        result = self.mpc.step(m)
+        self.step_stamp = convert.to_stamp(stamp)
+        for channel, pub in self.pubs.items():
+            if channel == STEERING:
+                pub.publish(convert.steering_message(result.delta_f, stamp))
+            elif channel == CAMBER:
+                pub.publish(convert.camber_message(result.gamma_r, stamp))
+            else:
+                pub.publish(convert.yaw_moment_message(result.delta_mz, result.fx_demand,
+                                                       stamp))
+        self.pub_status.publish(convert.mpc_status_message(result, self.p.config, stamp,
+                                                           self._predicted))
+        self.monitor.record(wall() - start, self.step_stamp)
 
 
 def main(args: list[str] | None = None) -> None:
-    rc.run_node('arc_tvc_mpc', MpcNode, args)
+    run_node('arc_tvc_mpc', MpcNode, args)
 
 
 if __name__ == '__main__':

@@ -8,11 +8,13 @@ import pytest
 
 from arc_tvc_allocator.core.params import load_allocator_params
 from arc_tvc_allocator.core.tire_estimate import TireEstimator
+from arc_tvc_core.configs import CONFIGS
+from arc_tvc_core.measurement import Measurement
+from arc_tvc_core.path import dlc_path
 from arc_tvc_mpc.core import ltv
-from arc_tvc_mpc.core.linear_sim import LinearBicycle
 from arc_tvc_mpc.core.model import discretize
-from arc_tvc_mpc.core.mpc import CONFIGS, LinearMpc, MpcState
-from arc_tvc_mpc.core.reference import dlc_path
+from arc_tvc_mpc.core.mpc import LinearMpc
+from arc_tvc_tools.linear_sim import LinearBicycle
 
 
 @pytest.fixture(scope='module')
@@ -78,7 +80,7 @@ def test_ltv_prediction_equals_rolling_its_own_steps_and_the_linear_model_at_sma
     # linear part of eq. 9 it is the Table 1 model of the linear MPC.
     rng = np.random.default_rng(2)
     mpc = LinearMpc(dataclasses.replace(params, prediction='ltv', ltv_stride=3), vehicle,
-                    'afs_tvc_ac', dlc_path(speed=30.0), mu=0.85)
+                    'afs_tvc_ac', dlc_path(speed=30.0))
     Np, nz = params.Np, mpc._nz
     xb = np.column_stack([rng.normal(0, 0.3, Np), rng.normal(0, 0.05, Np),
                           rng.normal(0, 0.05, Np), rng.normal(0, 0.3, Np)])
@@ -111,8 +113,8 @@ def test_ltv_closed_loop_on_the_linear_model_follows_the_dlc_at_60_kmh(ltv_param
     # At 60 km/h on mu 1 the slips stay small: eq. 9 is the linear tire there, and the MPC
     # tracks its own linear model as the linear MPC does.
     speed = 60.0 / 3.6
-    mpc = LinearMpc(ltv_params, vehicle, config, dlc_path(speed=speed), mu=1.0)
-    sim = LinearBicycle(vehicle, speed, x=-10.0)
+    mpc = LinearMpc(ltv_params, vehicle, config, dlc_path(speed=speed))
+    sim = LinearBicycle(vehicle, speed, x=-10.0, mu=1.0)
     errors = []
     for _ in range(int(260.0 / (speed * ltv_params.Ts))):
         res = mpc.step(sim.state())
@@ -130,14 +132,15 @@ def test_ltv_runs_are_deterministic_and_reset_restarts_them(ltv_params, vehicle)
     def run(mpc):
         out = []
         for k in range(60):
-            res = mpc.step(MpcState(x=20.0 + 0.6 * k, y=0.2, psi=0.01, vx=30.0, vy=0.1,
-                                    r=0.02))
+            res = mpc.step(Measurement(t=0.02 * k, x=20.0 + 0.6 * k, y=0.2, psi=0.01, vx=30.0,
+                                       vy=0.1, r=0.02, ax=0.0, ay=0.6, omega=np.full(4, 92.0),
+                                       delta_f=0.0, gamma_r=0.0, mu_estimate=0.85))
             out.append((res.delta_f, res.gamma_r, res.delta_mz))
         return np.array(out)
 
-    mpc = LinearMpc(ltv_params, vehicle, 'afs_tvc_ac', path, mu=0.85)
+    mpc = LinearMpc(ltv_params, vehicle, 'afs_tvc_ac', path)
     first = run(mpc)
     mpc.reset()
     np.testing.assert_array_equal(run(mpc), first)
-    np.testing.assert_array_equal(run(LinearMpc(ltv_params, vehicle, 'afs_tvc_ac', path,
-                                                mu=0.85)), first)
+    np.testing.assert_array_equal(run(LinearMpc(ltv_params, vehicle, 'afs_tvc_ac', path)),
+                                  first)

@@ -2,13 +2,14 @@
 
 import pytest
 
+from arc_tvc_core.config import ConfigError
 from arc_tvc_mpc.core.params import MpcParams, SpeedParams, load_mpc_params
 from arc_tvc_mpc.core.speed import SpeedController
-from arc_tvc_plant.core.config import ConfigError
 
 
-def test_shipped_file_matches_the_dataclass_defaults():
-    assert load_mpc_params() == MpcParams()
+def test_shipped_file_matches_the_dataclass_defaults_except_the_fit():
+    shipped = load_mpc_params()
+    assert MpcParams(tire_slope=shipped.tire_slope) == shipped
 
 
 def test_unknown_key_names_file_and_key(tmp_path):
@@ -18,14 +19,17 @@ def test_unknown_key_names_file_and_key(tmp_path):
         load_mpc_params(f)
 
 
-@pytest.mark.parametrize('text, key', [('Np: 40\n', 'Np'), ('blocks: [60, 60]\n', 'blocks'),
+@pytest.mark.parametrize('text, key', [('Np: 40\n', 'Np'), ('blocks: [1000]\n', 'blocks'),
                                        ('r_du: [1.0, 0.0, 1.0]\n', 'r_du'),
                                        ('beta_bound: eq28\n', 'beta_bound'),
                                        ('mz_limit: motors\n', 'mz_limit'),
                                        ('slip_max_per_mu: 0.0\n', 'slip_max_per_mu'),
                                        ('yaw_rate_margin: -1.0\n', 'yaw_rate_margin'),
                                        ('envelope_stride: 0\n', 'envelope_stride'),
-                                       ('envelope_start: 101\n', 'envelope_start'),
+                                       ('envelope_start: 0\n', 'envelope_start'),
+                                       ('prediction: exact\n', 'prediction'),
+                                       ('front_capacity: 0.0\n', 'front_capacity'),
+                                       ('ltv_stride: 0\n', 'ltv_stride'),
                                        ('relin_speed_tol: 0.0\n', 'relin_speed_tol'),
                                        ('schedule_margin: -1.0\n', 'schedule_margin'),
                                        ('osqp:\n  adaptive_rho_interval: 0\n',

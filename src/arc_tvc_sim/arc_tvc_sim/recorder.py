@@ -1,14 +1,18 @@
-"""The recorder node: every topic of the graph into a rosbag2-layout MCAP bag.
+"""The recorder node: every topic of the graph into a bag as rosbag2 Jazzy writes it.
 
-``BAG/metadata.yaml`` + ``BAG/BAG.mcap`` with the message definitions embedded (ros2msg
-schemas, CDR payloads as received), so ``ros2 bag``, Foxglove, rosbags and the mcap readers open
-it. Chunks close at ``chunk_size`` bytes and at least every ``flush_period`` s of wall time, so a
-crash loses at most about that much. Log time: the message's header stamp in lockstep (sim
-time, so a bag's contents do not depend on the machine's speed), the receive time otherwise.
+``BAG/metadata.yaml`` (version 9) + ``BAG/BAG.mcap`` with the message definitions embedded
+(ros2msg schemas, CDR payloads as received), the type description hashes and the QoS profiles
+the topic's publishers offered, so ``ros2 bag``, Foxglove, rosbags and the mcap readers open it
+and ``ros2 bag play`` offers the recorded QoS. A topic's channel is created with its first
+message (when its publishers are known, as rosbag2 does). Chunks close at ``chunk_size`` bytes
+and at least every ``flush_period`` s of wall time, so a crash loses at most about that much.
+Log time: the message's header stamp in lockstep (sim time, so a bag's contents do not depend
+on the machine's speed), the receive time otherwise.
 """
 
 from __future__ import annotations
 
+import json
 import sys
 import time
 from dataclasses import dataclass
@@ -16,23 +20,24 @@ from importlib import import_module
 from pathlib import Path
 
 import rclpy
-import yaml
+from ament_index_python.packages import get_package_share_directory
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
-from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from arc_tvc_plant import ros_common as rc
-from arc_tvc_plant.core.config import ConfigError, require
-from arc_tvc_sim.bag import TOPICS, BagWriter
+from arc_tvc_core.config import ConfigError, require
+from arc_tvc_ros import topics as tp
+from arc_tvc_ros.gate import Endpoint, QosMismatches
+from arc_tvc_ros.lifecycle import GraphNode
+from arc_tvc_ros.params import NodeParams
+from arc_tvc_ros.params import describe as d
+from arc_tvc_ros.qos import path_qos, reliable
+from arc_tvc_ros.runtime import StopSignals, init, make_executor, settle_heap, warm_logging
+from arc_tvc_sim.bag import TOPICS, BagWriter, qos_dict, stamp_of
 
-d = rc.describe
-
-MIN_PUBLISHERS = {rc.CLOCK: 1, rc.STATE: 1, rc.ODOM: 1, rc.STEERING: 1, rc.CAMBER: 1,
-                  rc.YAW_MOMENT: 1, rc.WHEEL_COMMAND: 1, rc.MPC_STATUS: 1, rc.PATH: 0}
-"""Publishers each recorded topic has in the full graph (the recorder waits for them);
-timing and /diagnostics have one per periodic node (``timing_publishers``)."""
+LATCHED = (tp.PATH, tp.TRAJECTORY)
+"""Topics published latched (transient local) by planners."""
 
 READER_DEPTH = 10000
 """History of the recorder's readers: a sample in the reader history is acknowledged to the
@@ -46,25 +51,31 @@ never goes quiet, and the graph SIGKILLs a recorder still running after 10 s (a 
 its summary)."""
 
 
+REFERENCES = ('scenario', 'topic')
+
+
 @dataclass(frozen=True)
-class RecorderParams:
-    """ROS parameters of the recorder node."""
+class RecorderParams(NodeParams):
+    """ROS parameters of the recorder node.
+
+    ``mode`` lockstep: log time = header stamp; realtime: the receive time.
+    """
 
     bag: str = d('output bag directory (must not exist)', '')
-    mode: str = d('lockstep (log time = header stamp) or realtime (receive time)', 'lockstep')
     scenario: str = d('scenario name, stored in the bag metadata', '')
     config: str = d('actuator configuration, stored in the bag metadata', '')
+    reference: str = d("the path the KPIs are computed against, stored in the bag metadata: "
+                       "'scenario' (its DLC or file) or 'topic' (the last valid one recorded on "
+                       'planning/path or planning/trajectory)', 'scenario')
     chunk_size: int = d('MCAP chunk size [bytes]', 262144)
     flush_period: float = d('close the open chunk at least this often [s, wall]', 1.0)
-    wait_for_graph: bool = d('wait until every topic has the publishers of the full graph', True)
-    timing_publishers: int = d('periodic nodes publishing timing and /diagnostics', 3)
-    executor: str = d(rc.EXECUTOR_TEXT, 'events')
 
     def validate(self) -> None:
-        rc.check_mode(self.mode)
-        rc.check_executor(self.executor)
+        super().validate()
         require(bool(self.bag), 'bag', 'an output directory is required')
         require(not Path(self.bag).exists(), 'bag', f'{self.bag} exists already')
+        require(self.reference in REFERENCES, 'reference',
+                f'expected one of {list(REFERENCES)}, got {self.reference!r}')
         require(self.chunk_size >= 1024, 'chunk_size', 'must be >= 1024 bytes')
         require(self.flush_period > 0.0, 'flush_period', 'must be positive')
 
@@ -76,64 +87,86 @@ def msg_class(type_name: str):
 
 
 def message_definitions(types: list[str]) -> dict[str, str]:
-    """ros2msg definition text (with dependencies, rosbag2 layout) of each type."""
-    from ament_index_python.packages import get_package_share_directory
+    """ros2msg definition text (with dependencies, rosbag2 layout) of each type.
+
+    From rosbags' Jazzy type store, plus the installed definitions of the packages it lacks
+    (ours, and those ros_ws/compat may provide).
+    """
     store = get_typestore(Stores.ROS2_JAZZY)
-    share = Path(get_package_share_directory('arc_tvc_msgs')) / 'msg'
     custom = {}
-    for file in sorted(share.glob('*.msg')):
-        custom.update(get_types_from_msg(file.read_text(), f'arc_tvc_msgs/msg/{file.stem}'))
+    for package in sorted({t.split('/')[0] for t in types if t not in store.types}):
+        share = Path(get_package_share_directory(package)) / 'msg'
+        for file in sorted(share.glob('*.msg')):
+            custom.update(get_types_from_msg(file.read_text(), f'{package}/msg/{file.stem}'))
     store.register(custom)
     return {t: store.generate_msgdef(t, ros_version=2)[0] for t in types}
 
 
-def qos_yaml(qos) -> str:
-    """offered_qos_profiles string of rosbag2 (version 9) for one profile."""
-    profile = {'history': int(qos.history), 'depth': qos.depth,
-               'reliability': int(qos.reliability), 'durability': int(qos.durability),
-               'deadline': {'sec': 0, 'nsec': 0}, 'lifespan': {'sec': 0, 'nsec': 0},
-               'liveliness': 0, 'liveliness_lease_duration': {'sec': 0, 'nsec': 0},
-               'avoid_ros_namespace_conventions': False}
-    return yaml.safe_dump([profile], sort_keys=False)
+def type_hash(type_name: str) -> str:
+    """The RIHS01 type description hash of an installed message type (rosidl's)."""
+    package, kind, name = type_name.split('/')
+    description = Path(get_package_share_directory(package)) / kind / f'{name}.json'
+    return json.loads(description.read_text())['type_hashes'][0]['hash_string']
 
 
-class RecorderNode(Node):
+class RecorderNode(GraphNode):
     def __init__(self) -> None:
-        super().__init__('arc_tvc_recorder')
-        self.p = p = rc.read_parameters(self, RecorderParams)
+        super().__init__('arc_tvc_recorder', RecorderParams)
+        p = self.p
         self.lockstep = p.mode == 'lockstep'
-        defs = message_definitions(list(TOPICS.values()))
+        self.defs = message_definitions(list(TOPICS.values()))
         self.bag = BagWriter(Path(p.bag), p.chunk_size,
-                             {'scenario': p.scenario, 'config': p.config, 'mode': p.mode})
+                             {'scenario': p.scenario, 'config': p.config, 'mode': p.mode,
+                              'reference': p.reference})
+        self.channels: dict[str, int] = {}
         self.last_clock = 0
         self.received = 0
-        endpoints = []
+
+    def configure(self) -> None:
         for topic, type_name in TOPICS.items():
-            qos = rc.path_qos() if topic == rc.PATH else rc.reliable(READER_DEPTH)
-            name = self.resolve_topic_name(topic)
-            cid = self.bag.add_topic(name, type_name, defs[type_name], qos_yaml(qos))
             sub = self.create_subscription(
                 msg_class(type_name), topic,
-                lambda raw, c=cid, clock=topic == rc.CLOCK: self._on_message(c, raw, clock),
-                qos, raw=True)
-            need = MIN_PUBLISHERS.get(topic, p.timing_publishers)
-            if topic == rc.CLOCK and not self.lockstep:
-                need = 0
-            if p.wait_for_graph and need:
-                endpoints.append((sub, need))
-        wall = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(p.flush_period, self.bag.flush, clock=wall)
-        self.gate = rc.StartGate(self, endpoints, lambda: None)
+                lambda raw, t=topic: self._on_message(t, raw), reliable(READER_DEPTH),
+                raw=True, event_callbacks=(QosMismatches.paired() if topic in LATCHED
+                                           else self.qos_mismatches.subscription(topic)))
+            self._endpoints.append(Endpoint(sub, needs_peer=False))
+        # A latched topic's publisher may have published before the recorder joined: a latched
+        # reader gets that from its history (a volatile one matches every publisher, a latched
+        # one only latched publishers). What both readers receive is written once.
+        self._latched_seen: dict[tuple[bool, bytes], int] = {}
+        for topic in LATCHED:
+            self.create_subscription(
+                msg_class(TOPICS[topic]), topic,
+                lambda raw, t=topic: self._on_message(t, raw, latched=True), path_qos(),
+                raw=True, event_callbacks=QosMismatches.paired())
+        self.create_timer(self.p.flush_period, self.bag.flush,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    def _on_message(self, cid: int, raw: bytes, clock: bool) -> None:
+    def _channel(self, topic: str) -> int:
+        """The topic's channel, created now with the QoS its publishers offer."""
+        name = self.resolve_topic_name(topic)
+        qos = [qos_dict(info.qos_profile) for info in self.get_publishers_info_by_topic(name)]
+        type_name = TOPICS[topic]
+        cid = self.bag.add_topic(name, type_name, self.defs[type_name], qos,
+                                 type_hash(type_name))
+        self.channels[topic] = cid
+        return cid
+
+    def _on_message(self, topic: str, raw: bytes, latched: bool = False) -> None:
+        # From configure on (not only once active): a latched path that came at once is kept.
+        if topic in LATCHED:
+            raw = bytes(raw)
+            n = self._latched_seen.get((latched, raw), 0) + 1
+            self._latched_seen[(latched, raw)] = n
+            if n <= self._latched_seen.get((not latched, raw), 0):
+                return          # the other reader had this publication already
         self.received += 1
+        cid = self.channels.get(topic)
+        if cid is None:
+            cid = self._channel(topic)
         if self.lockstep:
-            # Every recorded type starts with a builtin_interfaces/Time (header.stamp or
-            # clock): read it from the CDR payload (4-byte encapsulation, int32 sec,
-            # uint32 nanosec, little endian as Fast DDS writes it).
-            t = int.from_bytes(raw[4:8], 'little', signed=True) * 1_000_000_000 + \
-                int.from_bytes(raw[8:12], 'little')
-            if clock:
+            t = stamp_of(raw, topic == tp.TF)
+            if topic == tp.CLOCK:
                 self.last_clock = t
             elif t == 0:
                 t = self.last_clock
@@ -144,15 +177,17 @@ class RecorderNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     # The backlog of messages already received by DDS is written before the bag closes.
-    rc.init(args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = rc.StopSignals()
+    init(args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = StopSignals()
     node = None
     code = 0
     try:
         node = RecorderNode()
-        rc.warm_logging()      # its first log call would scan every module (run_node does too)
-        rc.settle_heap()
-        executor = rc.make_executor(node.p.executor)
+        if node.p.autostart:
+            node.trigger_configure()
+        warm_logging()      # its first log call would scan every module (run_node does too)
+        settle_heap()
+        executor = make_executor(node.p.executor)
         executor.add_node(node)
         while not stop.requested:
             executor.spin_once(timeout_sec=0.1)

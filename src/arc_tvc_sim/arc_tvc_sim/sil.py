@@ -7,32 +7,58 @@ from __future__ import annotations
 
 import json
 import os
-import statistics
-import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
 
-from arc_tvc_plant.core.vehicle import load_vehicle
-from arc_tvc_sim.bag import bag_faults, bag_to_log, is_finished, read_metadata, recover
+from arc_tvc_core.configs import check_config
+from arc_tvc_core.vehicle import load_vehicle
+from arc_tvc_ros import topics as tp
+from arc_tvc_sim.bag import (
+    LOG_TOPICS,
+    Recording,
+    data_gaps,
+    followed_path,
+    is_finished,
+    read_bag,
+    read_metadata,
+    recover,
+    run_faults,
+    run_log,
+)
+from arc_tvc_sim.core import gaps
 from arc_tvc_sim.core.compare import write_report
 from arc_tvc_sim.core.harness import RunResult, reference_path
-from arc_tvc_sim.core.kpis import compute_kpis
+from arc_tvc_sim.core.kpis import compute_kpis, merge_recorded
 from arc_tvc_sim.core.report import write_json
-from arc_tvc_sim.core.scenario import Scenario, check_config, load_scenario
-from arc_tvc_sim.graph import RT_PRIORITIES, Graph, GraphError, node_parameters, run_graph
+from arc_tvc_sim.core.scenario import Scenario, load_scenario
+from arc_tvc_sim.graph import Graph, GraphError, node_parameters, run_graph
 
 STATUS_FILE = 'status.json'
 """``run_sil`` marks its run directory: ``{"status": running | completed | failed |
-interrupted, "reason": ..., "pid": ...}``; only a completed run is a result. ``pid`` is the
-run_sil process: a run_sil killed by SIGKILL cannot mark its run, whose status stays running
-with no live ``pid`` (:func:`run_state` says killed)."""
+interrupted, "reason": ..., "pid": ...}``, once the bag is read also ``data_gaps`` and
+``undecodable_messages`` (as in ``kpis.json``); only a completed run is a result. ``pid`` is
+the run_sil process: a run_sil killed by SIGKILL cannot mark its run, whose status stays
+running with no live ``pid`` (:func:`run_state` says killed)."""
 
 
-def mark_run(out_dir: Path, status: str, reason: str = '') -> None:
+class RunFailedError(RuntimeError):
+    """The graph ran to its end, but what was recorded is not a result; ``reason``: why.
+
+    A log topic has a gap longer than :data:`arc_tvc_sim.core.gaps.MAX_GAP_S` (a hung
+    recorder lost data).
+    """
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
+
+
+def mark_run(out_dir: Path, status: str, reason: str = '', **extra) -> None:
     """Write the run directory's :data:`STATUS_FILE` (creating the directory)."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(out_dir / STATUS_FILE, {'status': status, 'reason': reason, 'pid': os.getpid()})
+    write_json(out_dir / STATUS_FILE, {'status': status, 'reason': reason, 'pid': os.getpid(),
+                                       **extra})
 
 
 def run_state(out_dir: Path) -> tuple[str, str]:
@@ -56,34 +82,57 @@ def run_state(out_dir: Path) -> tuple[str, str]:
     return status, reason
 
 
+def recorded_kpis(rec: Recording, scenario: Scenario, failure: str = '') -> dict:
+    """What a bag adds to a run's KPIs, and whether the run is a result.
+
+    ``rejected_inputs`` and the watchdogs' ``fallbacks`` (/diagnostics),
+    ``undecodable_messages`` (per topic) and ``data_gaps`` (per topic,
+    :func:`arc_tvc_sim.bag.data_gaps`; against the scenario's end unless the run failed);
+    ``run_status`` failed with the ``failure`` given, or a gap over
+    :data:`~arc_tvc_sim.core.gaps.MAX_GAP_S` in a log topic (:data:`~arc_tvc_sim.bag.LOG_TOPICS`)
+    as reason; completed otherwise.
+    """
+    lockstep = rec.meta.get('mode', 'lockstep') == 'lockstep'
+    found = data_gaps(rec, scenario.rates, lockstep, None if failure else scenario.duration)
+    failure = failure or gaps.worst_over(found, LOG_TOPICS)
+    return {**run_faults(rec), 'undecodable_messages': dict(rec.undecodable),
+            'data_gaps': found, 'run_status': 'failed' if failure else 'completed',
+            'failure': failure}
+
+
 def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None,
-               failure: str = '') -> dict:
+               failure: str = '', scenario: Scenario | None = None) -> dict:
     """KPIs (``out_dir/kpis.json``), ``report.md`` and figures computed from a bag alone.
 
     ``failure`` (the reason a run failed) is written as ``run_status: failed`` and ``failure``
     into the KPIs and at the top of the report, whose figures then cover the recorded part of
-    the run; a bag without a single commanded state gets the KPI file with these keys only.
+    the run; so is a gap over :data:`~arc_tvc_sim.core.gaps.MAX_GAP_S` in the data the log is
+    made of (:func:`recorded_kpis`). A bag without a single commanded state gets the KPI file
+    with the keys of :func:`recorded_kpis` only. ``scenario``: the run's (default: loaded from
+    the name or file the bag's metadata gives).
     """
     meta = read_metadata(bag_dir).get('custom_data') or {}
-    scenario = load_scenario(meta['scenario'])
+    scenario = scenario or load_scenario(meta['scenario'])
     config = check_config(meta['config'])
-    log = bag_to_log(bag_dir)
-    status = {'run_status': 'failed' if failure else 'completed', 'failure': failure}
+    rec = read_bag(bag_dir)
+    log = run_log(rec)
+    recorded = recorded_kpis(rec, scenario, failure)
+    failure = recorded['failure']
     out_dir.mkdir(parents=True, exist_ok=True)
     if not len(log['t']):
-        kpis = {'scenario': scenario.name, 'config': config, **status}
+        kpis = {'scenario': scenario.name, 'config': config, **recorded}
         write_json(out_dir / 'kpis.json', kpis)
         (out_dir / 'report.md').write_text(f'# Run failed\n\n{failure}\n\nNo commanded state '
                                            'was recorded: no KPIs.\n')
         return kpis
-    kpis = compute_kpis(log, scenario, config, reference_path(scenario),
-                        scenario.vehicle(load_vehicle()))
-    faults = bag_faults(bag_dir)
-    kpis['rejected_inputs'] = faults['rejected_inputs']
-    kpis['fallbacks'] = {**kpis.get('fallbacks', {}), **faults['fallbacks']}
+    path = reference_path(scenario)
+    if meta.get('reference') == 'topic':
+        # The outside planner's path; the course (cones, gates) stays the scenario's.
+        path = followed_path(bag_dir, scenario.speed) or path
+    kpis = merge_recorded(compute_kpis(log, scenario, config, path,
+                                       scenario.vehicle(load_vehicle())), recorded)
     kpis['backend'] = 'ros'
     kpis['mode'] = meta.get('mode', '')
-    kpis.update(status)
     if wall_time is not None:
         kpis['wall_time_s'] = wall_time
     write_json(out_dir / 'kpis.json', kpis)
@@ -97,19 +146,29 @@ def report_bag(bag_dir: Path, out_dir: Path, wall_time: float | None = None,
 
 def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: bool = True,
             timeout: float = 10.0, show: Callable[[str], None] = print,
-            env: dict[str, str] | None = None) -> dict:
+            env: dict[str, str] | None = None, external: tuple[str, ...] = (),
+            path_topic: bool = False, ready_timeout: float = 60.0) -> dict:
     """Run the graph once; return timings (and the KPIs when recording).
+
+    ``external`` command channels (:data:`arc_tvc_sim.graph.EXTERNAL`) come from outside
+    publishers, and with ``path_topic`` the MPC follows an outside planner's path (its KPIs
+    are computed against the last valid one recorded); the run waits ``ready_timeout`` [s] for
+    them to appear.
 
     ``out_dir/status.json`` says running, then completed, failed or interrupted. A failed run
     (:class:`GraphError`, re-raised) still gets its KPIs and report from what the bag holds,
     marked failed with the reason; a bag left unfinished by a dead recorder is recovered first
-    (:func:`arc_tvc_sim.bag.recover`). An interrupted run (KeyboardInterrupt, re-raised) keeps
-    its bag, closed, and gets no KPIs.
+    (:func:`arc_tvc_sim.bag.recover`). A run whose bag misses more than
+    :data:`~arc_tvc_sim.core.gaps.MAX_GAP_S` of a log topic is failed too, naming the gap
+    (:class:`RunFailedError`, raised). An interrupted run (KeyboardInterrupt, re-raised) keeps its
+    bag, closed, and gets no KPIs. Any other exception (the report step's included) marks the
+    run failed with it as reason and is re-raised.
     """
     scenario = load_scenario(scenario_name)
     check_config(config)
     bag = out_dir / 'bag' if record else None
-    params = node_parameters(scenario, config, mode, bag, timeout)
+    params = node_parameters(scenario, config, mode, bag, timeout, external=external,
+                             path_topic=path_topic)
     # The recorder stores the scenario as given (a name or a file path).
     if record:
         params['arc_tvc_recorder']['ros__parameters']['scenario'] = scenario_name
@@ -122,167 +181,88 @@ def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: b
 
     start = time.monotonic()
     mark_run(out_dir, 'running')
-    ready = run = 0.0
-    failure: GraphError | None = None
     try:
-        try:
-            with Graph(params, out_dir, progress=progress, env=env) as graph:
-                ready = graph.wait_ready()
-                show(f'graph ready: every endpoint matched after {ready:.2f} s')
-                run = graph.run()
-        except GraphError as exc:
-            failure = exc
-        reason = failure.reason if failure else ''
-        out = {'startup_s': ready, 'run_wall_s': run, 'sim_s': scenario.duration,
-               'total_wall_s': time.monotonic() - start}
-        if record and (bag / 'metadata.yaml').is_file():
-            if not is_finished(bag):
-                kept = recover(bag)['messages']
-                show(f'bag not closed by the recorder: recovered {kept} messages')
-            out['kpis'] = report_bag(bag, out_dir, wall_time=run or None, failure=reason)
+        outside = [tp.CHANNELS[c] for c in external] + ([tp.PATH] if path_topic else [])
+        if outside:
+            show(f'waiting up to {ready_timeout:g} s for your publishers on '
+                 + ', '.join(outside))
+        out, failure, report_error = _run_and_report(scenario, params, out_dir, record, bag,
+                                                     env, progress, show, ready_timeout)
     except KeyboardInterrupt as exc:
         mark_run(out_dir, 'interrupted', str(exc) or 'SIGINT')
         raise
-    mark_run(out_dir, 'failed' if failure else 'completed', reason)
+    except BaseException as exc:
+        # A run directory never stays 'running' behind a live process: whatever failed is
+        # its reason; the exception goes on to the caller.
+        mark_run(out_dir, 'failed', _one_line(exc))
+        raise
+    if report_error is not None:
+        mark_run(out_dir, 'failed', (f'{failure.reason}; ' if failure else '')
+                 + f'the report of the bag failed: {_one_line(report_error)}')
+        raise report_error
+    out['sim_s'] = scenario.duration
+    out['total_wall_s'] = time.monotonic() - start
+    kpis = out.get('kpis', {})
+    recorded = {k: kpis[k] for k in ('data_gaps', 'undecodable_messages') if k in kpis}
+    reason = failure.reason if failure else kpis.get('failure', '')
+    mark_run(out_dir, 'failed' if reason else 'completed', reason, **recorded)
     if failure is not None:
         raise failure
+    if reason:
+        raise RunFailedError(reason)
     return out
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).splitlines()
+    return f'{type(exc).__name__}: {text[0]}' if text else type(exc).__name__
+
+
+def _run_and_report(scenario: Scenario, params: dict, out_dir: Path, record: bool,
+                    bag: Path | None, env: dict[str, str] | None,
+                    progress: Callable[[float], None], show: Callable[[str], None],
+                    ready_timeout: float = 60.0
+                    ) -> tuple[dict, GraphError | None, Exception | None]:
+    """Run the graph, then report its bag (when recording).
+
+    Returns the timings and KPIs, the graph's failure and the report's exception (or None).
+    """
+    ready = run = 0.0
+    failure: GraphError | None = None
+    try:
+        with Graph(params, out_dir, progress=progress, env=env) as graph:
+            ready = graph.wait_ready(ready_timeout)
+            show(f'graph ready: every endpoint matched after {ready:.2f} s')
+            run = graph.run()
+    except GraphError as exc:
+        failure = exc
+    out = {'startup_s': ready, 'run_wall_s': run}
+    if record and (bag / 'metadata.yaml').is_file():
+        if not is_finished(bag):
+            kept = recover(bag)['messages']
+            show(f'bag not closed by the recorder: recovered {kept} messages')
+        try:
+            out['kpis'] = report_bag(bag, out_dir, wall_time=run or None,
+                                     failure=failure.reason if failure else '',
+                                     scenario=scenario)
+        except Exception as exc:   # noqa: BLE001  (returned, marked and re-raised by run_sil)
+            return out, failure, exc
+        undecodable = out['kpis'].get('undecodable_messages')
+        if undecodable:
+            show('undecodable messages skipped: '
+                 + ', '.join(f'{t} {n}' for t, n in undecodable.items()))
+    return out, failure, None
 
 
 def run_ros(scenario: Scenario, config: str, out_dir: Path) -> RunResult:
     """The graph in lockstep as a backend of ``arc_tvc_sim.core.compare``.
 
     Same result type as ``run_closed_loop``: the log is read back from the bag written to
-    ``out_dir/bag``; ``wall_time`` is the run without start-up.
+    ``out_dir/bag``, with what the bag adds to the KPIs (:func:`recorded_kpis`); ``wall_time``
+    is the run without start-up.
     """
     params = node_parameters(scenario, config, 'lockstep', out_dir / 'bag')
     wall = run_graph(params, out_dir)
-    return RunResult(scenario, config, bag_to_log(out_dir / 'bag'), wall,
-                     reference_path(scenario))
-
-
-def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -> dict:
-    """Wall time [s] (median of ``reps``, start-up excluded) and real-time factor in lockstep."""
-    sim = load_scenario(scenario_name).duration
-    with tempfile.TemporaryDirectory() as tmp:
-        walls = [run_sil(scenario_name, config, 'lockstep', Path(tmp) / str(i), record,
-                         show=lambda _: None)['run_wall_s'] for i in range(reps)]
-    wall = statistics.median(walls)
-    return {'wall_s': wall, 'min_s': min(walls), 'max_s': max(walls), 'sim_s': sim,
-            'real_time_factor': sim / wall}
-
-
-def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
-                     sample_period: float = 0.5, fifo: bool = False) -> dict:
-    """A realtime run of ``duration`` s on a gentle weave at 60 km/h, and its figures.
-
-    Returns per node CPU % of one core and peak RSS [MB] (psutil, sampled every
-    ``sample_period`` s); deadline misses per topic during the run (from each node's last
-    /diagnostics published up to the plant's last state: ``deadline_misses_window_s`` from the
-    first state), and with those after it (``deadline_misses_with_stop``: the controllers'
-    inputs and outputs lapse once the plant has finished, until they are stopped); the
-    state-to-actuation latency measured by the plant, from the publication of each state to the
-    arrival of the wheel command computed from it, p50 / p99 / max [ms] (its last
-    /diagnostics); and the machine's stalls: the wake-ups of an idle thread sleeping 1 ms that
-    came more than 10 ms (one state period) late, with the longest [ms]: a 100 Hz publisher that
-    lost no time of its own would miss its 20 ms deadline once per such stall. The thread runs
-    under SCHED_FIFO 99 when permitted, so that it sees the stalls of the machine (a VM whose
-    host deschedules it), not the load of other processes. With ``fifo`` the nodes run under
-    SCHED_FIFO (:data:`~arc_tvc_sim.graph.RT_PRIORITIES`, as :func:`node_parameters` sets
-    them), without it under the default scheduler (priority 0), for comparison.
-    """
-    import threading
-
-    import numpy as np
-    import psutil
-
-    from arc_tvc_sim.bag import read_messages
-
-    with tempfile.TemporaryDirectory() as tmp:
-        tmp = Path(tmp)
-        x = np.arange(-50.0, 60.0 / 3.6 * duration + 200.0, 1.0)
-        y = 1.5 * np.sin(x / 80.0) * (x > 0.0)
-        (tmp / 'weave.csv').write_text('x,y\n' + ''.join(f'{a},{b}\n' for a, b in zip(x, y)))
-        (tmp / 'weave.yaml').write_text(
-            f'name: weave\ndescription: realtime figures\nspeed_kmh: 60.0\nmu: 0.85\n'
-            f'duration: {duration}\npath: {{type: polyline, file: {tmp / "weave.csv"}}}\n')
-        scenario = load_scenario(tmp / 'weave.yaml')
-        bag = tmp / 'run' / 'bag'
-        peak, cpu0, cpu1 = {}, {}, {}
-        stalls, probe_scheduler = [], ['default']
-        stop = threading.Event()
-        params = node_parameters(scenario, config, 'realtime', bag)
-        for name in RT_PRIORITIES if not fifo else ():
-            params[name]['ros__parameters']['sched_priority'] = 0
-        with Graph(params, tmp / 'run') as graph:
-            graph.wait_ready()
-            procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}
-
-            def cpu(p: psutil.Process) -> float:
-                t = p.cpu_times()
-                return t.user + t.system
-
-            def sample() -> None:
-                while not stop.wait(sample_period):
-                    for name, p in procs.items():
-                        try:
-                            peak[name] = max(peak.get(name, 0), p.memory_info().rss)
-                            cpu1[name] = cpu(p)
-                        except psutil.Error:
-                            pass
-
-            def probe() -> None:
-                try:
-                    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(99))
-                    probe_scheduler[0] = 'fifo'
-                except OSError:
-                    pass   # the default scheduler: other processes' load counts as stalls
-                last = time.monotonic()
-                while not stop.is_set():
-                    time.sleep(0.001)
-                    now = time.monotonic()
-                    if now - last > 0.011:
-                        stalls.append(now - last - 0.001)
-                    last = now
-
-            for name, p in procs.items():
-                cpu0[name] = cpu(p)
-            threads = [threading.Thread(target=f, daemon=True) for f in (sample, probe)]
-            t0 = time.monotonic()
-            for thread in threads:
-                thread.start()
-            wall = graph.run()
-            stop.set()
-            for thread in threads:
-                thread.join()
-            wall = time.monotonic() - t0
-        # The plant's last state ends the run: after it the controllers' state inputs and their
-        # outputs lapse until they are stopped, which their deadlines count too.
-        state_times = [t for _, t, _ in read_messages(bag, ['/vehicle/state'])]
-        t_start, t_end = min(state_times), max(state_times)
-        misses, total, latency, reported = {}, {}, {}, {}
-        for _, t, msg in read_messages(bag, ['/diagnostics']):
-            for status in msg.status:
-                if t <= t_end:
-                    reported[status.name] = t
-                for kv in status.values:
-                    if kv.key.startswith('deadline_misses/'):
-                        key = f'{status.name}:{kv.key[16:]}'
-                        total[key] = int(kv.value)
-                        if t <= t_end:
-                            misses[key] = int(kv.value)
-                    elif kv.key.startswith('latency_'):
-                        latency[kv.key[8:].removesuffix('_s')] = float(kv.value)
-    return {
-        'duration_s': duration, 'wall_s': wall,
-        'latency_ms': {'p50': 1e3 * latency['p50'], 'p99': 1e3 * latency['p99'],
-                       'max': 1e3 * latency['max'], 'n': int(latency['n'])},
-        'deadline_misses': misses,
-        'deadline_misses_window_s': min(reported.values(), default=t_start) * 1e-9
-        - t_start * 1e-9,
-        'deadline_misses_with_stop': total,
-        'cpu_pct': {n: 100.0 * (cpu1.get(n, cpu0[n]) - cpu0[n]) / wall for n in cpu0},
-        'peak_rss_mb': {n: v / 2 ** 20 for n, v in peak.items()},
-        'stalls': {'over_10ms': len(stalls), 'over_20ms': sum(s > 0.02 for s in stalls),
-                   'max_ms': 1e3 * max(stalls, default=0.0), 'scheduler': probe_scheduler[0]},
-    }
+    rec = read_bag(out_dir / 'bag')
+    return RunResult(scenario, config, run_log(rec), wall, reference_path(scenario),
+                     recorded_kpis(rec, scenario))

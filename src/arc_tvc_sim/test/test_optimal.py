@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from arc_tvc_core.configs import CONFIGS
 from arc_tvc_plant.core import kernels
 from arc_tvc_plant.core.params import load_plant_params, pack_plant
 from arc_tvc_plant.core.plant import Plant
@@ -12,7 +13,7 @@ from arc_tvc_sim.core import optimal
 from arc_tvc_sim.core.harness import build_stack, run_closed_loop
 from arc_tvc_sim.core.kpis import path_errors
 from arc_tvc_sim.core.rollout import simulate
-from arc_tvc_sim.core.scenario import CONFIGS, load_scenario
+from arc_tvc_sim.core.scenario import load_scenario
 
 GENTLE = """name: gentle
 description: 0.5 m lane change at 40 km/h on a dry road (test)
@@ -45,11 +46,12 @@ def test_rk4_into_is_bit_for_bit_rk4_step():
     x[kernels.IX_VY] = -0.8
     u = np.array([0.05, 0.02, 120.0, -40.0, 300.0, 10.0])
     mu = np.full(4, 0.85)
+    env = np.array([0.01, -0.02, 3.0, -1.0])     # grade, bank and wind: every input used
     ws, aux = np.empty((5, kernels.NX)), np.empty((kernels.N_AUX, 4))
     a, b = x.copy(), x.copy()
     for _ in range(200):
-        a = kernels.rk4_step(a, u, P, TP, mu, 1e-3)
-        kernels.rk4_into(b, u, P, TP, mu, 1e-3, ws, aux)
+        a = kernels.rk4_step(a, u, P, TP, mu, env, 1e-3)
+        kernels.rk4_into(b, u, P, TP, mu, env, 1e-3, ws, aux)
     assert np.array_equal(a, b)
 
 
@@ -62,7 +64,7 @@ def test_a_rollout_of_the_closed_loops_commands_reproduces_the_closed_loop(confi
     pb = optimal._problem(gentle, config)
     U = optimal.plant_inputs(log)
     U[:, 2:] -= optimal.drive_torque(stack, log)[:, None]
-    X, U_applied, _ = simulate(pb.x0, U, pb.steps, pb.P, pb.TP, pb.mu, pb.dt, pb.drive,
+    X, U_applied, _ = simulate(pb.x0, U, pb.steps, pb.P, pb.TP, pb.mu, pb.env, pb.dt, pb.drive,
                                pb.v_ref_x, pb.v_ref_v)
     np.testing.assert_allclose(U_applied[:, 2:], log['torque_cmd'], atol=1e-9)
     np.testing.assert_allclose(X[:-1, kernels.IX_Y], log['y'], atol=1e-9)

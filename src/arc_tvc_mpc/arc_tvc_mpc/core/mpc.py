@@ -21,10 +21,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, INPUTS
+from arc_tvc_core.limits import beta_max, beta_max_eq26, yaw_rate_max
+from arc_tvc_core.measurement import Measurement
+from arc_tvc_core.path import ReferencePath
+from arc_tvc_core.qp import DaqpQp, OsqpQp, QpSolution
+from arc_tvc_core.vehicle import G, VehicleParams, motor_torque_limit
 from arc_tvc_mpc.core.ltv import predict as ltv_predict
 from arc_tvc_mpc.core.ltv import vehicle_vector, whiten
 from arc_tvc_mpc.core.model import (
-    INPUTS,
     NX,
     blocking_matrix,
     continuous_model,
@@ -32,19 +37,7 @@ from arc_tvc_mpc.core.model import (
     state_prediction,
 )
 from arc_tvc_mpc.core.params import MpcParams
-from arc_tvc_mpc.core.qp import DaqpQp, OsqpQp, QpSolution
-from arc_tvc_mpc.core.reference import ReferencePath
 from arc_tvc_mpc.core.speed import SpeedController
-from arc_tvc_plant.core.vehicle import G, VehicleParams, motor_torque_limit
-
-CONFIGS = ('afs', 'afs_ac', 'afs_tvc', 'afs_tvc_ac')
-"""Actuator configurations: AFS, AFS+AC, AFS+TVC, AFS+TVC+AC."""
-
-CHANNELS = {'afs': (0,), 'afs_ac': (0, 1), 'afs_tvc': (0, 2), 'afs_tvc_ac': (0, 1, 2)}
-"""Input channels (0 delta_f, 1 gamma_r, 2 delta_mz) in each configuration's decision vector."""
-
-BETA_EQ27_COEF = 0.02    # beta_max = atan(0.02 mu g), the form of eq. 27
-BETA_EQ26_COEF = 0.025   # beta_max = atan(0.025 mu g / vx^2), eq. 26 as printed
 
 _INF = 1e30
 
@@ -103,19 +96,12 @@ class _LtvModel:
 
 
 @dataclass(frozen=True)
-class MpcState:
-    """Measured quantities the MPC uses (a car gets them from GNSS/INS).
+class PreparedPath:
+    """A reference path with the speed models it needs (:meth:`LinearMpc.prepare_path`)."""
 
-    x, y [m] and psi [rad] in the world frame; vx, vy [m/s] body-frame velocity of the CG;
-    r [rad/s] yaw rate (ISO 8855).
-    """
-
-    x: float
-    y: float
-    psi: float
-    vx: float
-    vy: float
-    r: float
+    path: ReferencePath
+    v_ref: float | None
+    models: dict
 
 
 @dataclass(frozen=True)
@@ -123,7 +109,7 @@ class MpcResult:
     """One control step.
 
     delta_f [rad], gamma_r [rad], delta_mz [N*m] (zero in channels the configuration lacks);
-    fx_demand [N]; status, solved, fallback, iterations; solve_time_s [s] of the whole step;
+    fx_demand [N]; status, solved, fallback, iterations; solve_time [s] of the whole step;
     slack [rad] of the sideslip bound; beta_bound [rad]; e_y [m], e_psi [rad] now;
     predicted (Np, 4) states [e_y, e_psi, beta, r] at k+1..k+Np; predicted_xy (Np, 2) [m].
     """
@@ -136,7 +122,7 @@ class MpcResult:
     solved: bool
     fallback: bool
     iterations: int
-    solve_time_s: float
+    solve_time: float
     slack: float
     beta_bound: float
     e_y: float
@@ -148,9 +134,9 @@ class MpcResult:
 def beta_bound(mode: str, mu: float, vx: float) -> float:
     """Sideslip bound [rad]: ``'eq27'`` atan(0.02 mu g) or ``'eq26'`` atan(0.025 mu g / vx^2)."""
     if mode == 'eq27':
-        return math.atan(BETA_EQ27_COEF * mu * G)
+        return beta_max(mu)
     if mode == 'eq26':
-        return math.atan(BETA_EQ26_COEF * mu * G / (vx * vx))
+        return beta_max_eq26(mu, vx)
     raise ValueError(f'beta_bound: unknown mode {mode!r}')
 
 
@@ -194,26 +180,21 @@ class LinearMpc:
         One of :data:`CONFIGS`; missing actuators are not in the decision vector.
     path : ReferencePath
         Path to follow; its speed profile (if any) is the speed reference.
-    mu : float
-        Road friction coefficient for the sideslip bound; ``step(..., mu=...)`` updates it.
     v_ref : float, optional
         Constant speed reference [m/s], required when ``path`` has no speed profile.
     """
 
     def __init__(self, params: MpcParams, vehicle: VehicleParams, config: str,
-                 path: ReferencePath, mu: float = 1.0, v_ref: float | None = None) -> None:
+                 path: ReferencePath, v_ref: float | None = None) -> None:
         if config not in CONFIGS:
             raise ValueError(f'config: expected one of {CONFIGS}, got {config!r}')
         if not path.has_speed and v_ref is None:
             raise ValueError('v_ref: required when the path carries no speed profile')
-        if mu <= 0.0:
-            raise ValueError('mu: must be positive')
         self.params = params
         self.vehicle = vehicle
         self.config = config
         self.path = path
         self.channels = CHANNELS[config]
-        self._mu = float(mu)
         self._v_ref = v_ref
         self._speed_ctrl = SpeedController(params.speed, vehicle.m, params.Ts)
 
@@ -227,8 +208,8 @@ class LinearMpc:
         self._du_max = rate_all[ch] * p.Ts
         nb = len(p.blocks)
         # Index of delta_mz in the decision vector when its bound follows mz_bound(), else None.
-        self._mz_k = (self.channels.index(2)
-                      if 2 in self.channels and p.mz_limit == 'envelope' else None)
+        self._mz_k = (self.channels.index(DELTA_MZ)
+                      if DELTA_MZ in self.channels and p.mz_limit == 'envelope' else None)
         # Largest normalized move from u_prev to the end of each block (the amplitude rows).
         self._reach = (np.repeat(np.cumsum(p.blocks), nu)
                        * np.tile(self._du_max / self._u_max, nb))
@@ -339,8 +320,9 @@ class LinearMpc:
             # Every tick builds its own model; this one (straight ahead at the start speed)
             # only gives the solver its structure.
             self._traj = None
+            self._schedule: OrderedDict[int, _Linearization] = OrderedDict()
             self._use(self._ltv(max(p.u_min, self._start_speed()), np.zeros(NX + nu),
-                                np.zeros(p.Np)))
+                                np.zeros(p.Np), 1.0))
         else:
             self._build_schedule()
         self.reset()
@@ -357,30 +339,35 @@ class LinearMpc:
         """
         self._u0 = max(self.params.u_min, self._start_speed())
         self._schedule: OrderedDict[int, _Linearization] = OrderedDict()
-        self._fill_schedule()
+        self._add_models(self._grid_models(self.path, self._v_ref))
         self._use(self._schedule[0])
 
-    def _start_speed(self) -> float:
-        path = self.path
-        return path.preview(0.0).speed.item() if path.has_speed else float(self._v_ref)
+    def _start_speed(self, path: ReferencePath | None = None,
+                     v_ref: float | None = None) -> float:
+        path = path or self.path
+        v_ref = self._v_ref if v_ref is None else v_ref
+        return path.preview(0.0).speed.item() if path.has_speed else float(v_ref)
 
-    def _fill_schedule(self) -> None:
-        """Build the grid models the path's reference speeds +- ``schedule_margin`` lack.
+    def _grid_models(self, path: ReferencePath, v_ref: float | None
+                     ) -> dict[int, _Linearization]:
+        """The grid models the path's reference speeds +- ``schedule_margin`` need and lack.
 
         At most :data:`SCHEDULE_MAX` points, those nearest the path's starting speed first.
+        Reads the controller, changes nothing: safe beside its steps in another thread.
         """
         p = self.params
-        path = self.path
-        ref = (path.preview(path.s).speed if path.has_speed
-               else np.array([float(self._v_ref)]))
+        ref = path.preview(path.s).speed if path.has_speed else np.array([float(v_ref)])
         h, u0 = p.relin_speed_tol, self._u0
         k_lo = math.floor((max(float(ref.min()) - p.schedule_margin, p.u_min) - u0) / h)
         k_hi = math.ceil((float(ref.max()) + p.schedule_margin - u0) / h)
-        k_start = round((max(self._start_speed(), p.u_min) - u0) / h)
+        k_start = round((max(self._start_speed(path, v_ref), p.u_min) - u0) / h)
         ks = sorted(range(k_lo, k_hi + 1), key=lambda k: abs(k - k_start))[:SCHEDULE_MAX]
-        for k in sorted(ks):
-            if k not in self._schedule:
-                self._schedule[k] = self._linearize(self._grid_speed(k))
+        return {k: self._linearize(self._grid_speed(k)) for k in sorted(ks)
+                if k not in self._schedule}
+
+    def _add_models(self, models: dict[int, _Linearization]) -> None:
+        for k, lin in models.items():
+            self._schedule.setdefault(k, lin)
         while len(self._schedule) > SCHEDULE_MAX:
             self._schedule.popitem(last=False)
 
@@ -435,7 +422,7 @@ class LinearMpc:
                                 self._Se_in_rows, self._m)
         return _Whitened(M=M, W=W, G_u=G_u, c_x=c_x, A_z=A_z)
 
-    def _ltv(self, u: float, xi: np.ndarray, kappa: np.ndarray) -> _LtvModel:
+    def _ltv(self, u: float, xi: np.ndarray, kappa: np.ndarray, mu: float) -> _LtvModel:
         """The model of this tick, linearized along the previous plan's prediction.
 
         The previous tick's predicted states and input plan, shifted by one step (the first
@@ -456,7 +443,7 @@ class LinearMpc:
             ub[-1, self._ch_idx] = plan[-1]
         num_f, den_f, num_r, den_r = self._tire
         Phi, Gam, free, S_u = ltv_predict(
-            xb, ub, x0, u_prev, kappa, u, self._veh, self._mu * p.front_capacity, self._mu,
+            xb, ub, x0, u_prev, kappa, u, self._veh, mu * p.front_capacity, mu,
             num_f, den_f, num_r, den_r, p.tire_slope.x_max, p.Ts, self._ch_idx, self._U_in,
             p.ltv_stride)
         w = self._whiten(u, S_u)
@@ -483,7 +470,7 @@ class LinearMpc:
         return abs(u - self._lin.u) > self.params.relin_speed_tol
 
     def _push_matrices(self) -> None:
-        self._solver.update_matrix(self._A_dense)
+        self._solver.update(A=self._A_dense)
 
     def qp_matrices(self) -> tuple[sp.csc_matrix, np.ndarray, sp.csc_matrix, np.ndarray,
                                    np.ndarray]:
@@ -511,6 +498,8 @@ class LinearMpc:
         ms must not restart the steer from zero each time. The projection restarts (a search of
         the whole new path), and the speed models the new path's reference speeds need are
         built now, not in a step (none when its speeds are those of the last path).
+        ``set_path(p)`` is ``use_path(prepare_path(p))``; a node that must not stall its steps
+        prepares in another thread and swaps the result in between two steps.
 
         Parameters
         ----------
@@ -525,14 +514,26 @@ class LinearMpc:
         ValueError
             If the path has no speed profile and no ``v_ref`` was ever given.
         """
+        self.use_path(self.prepare_path(path, v_ref))
+
+    def prepare_path(self, path: ReferencePath, v_ref: float | None = None) -> PreparedPath:
+        """The work a new path needs (its speed models), without changing the controller.
+
+        Safe to call in another thread while :meth:`step` runs; see :meth:`set_path` for the
+        parameters and errors.
+        """
         if not path.has_speed and v_ref is None and self._v_ref is None:
             raise ValueError('v_ref: required when the path carries no speed profile')
-        self.path = path
-        if v_ref is not None:
-            self._v_ref = v_ref
+        v_ref = self._v_ref if v_ref is None else v_ref
+        models = {} if self._ltv_mode else self._grid_models(path, v_ref)
+        return PreparedPath(path, v_ref, models)
+
+    def use_path(self, prepared: PreparedPath) -> None:
+        """Follow a path made ready by :meth:`prepare_path` (a swap: no computation)."""
+        self.path = prepared.path
+        self._v_ref = prepared.v_ref
         self._hint = None
-        if not self._ltv_mode:
-            self._fill_schedule()
+        self._add_models(prepared.models)
 
     def freeze_channel(self, channel: int, value: float | None) -> None:
         """Hold an input channel at a value (a stuck actuator), or release it.
@@ -600,15 +601,14 @@ class LinearMpc:
         """Make the next solve start cold (with the cold-start iteration budget)."""
         self._cold = True
 
-    def step(self, state: MpcState, mu: float | None = None) -> MpcResult:
+    def step(self, state: Measurement) -> MpcResult:
         """One control period.
 
         Parameters
         ----------
-        state : MpcState
-            Measured pose and velocities.
-        mu : float, optional
-            New road friction estimate (kept for later steps); default the current one.
+        state : Measurement
+            Measured pose, velocities and the friction estimate (the MPC reads x, y, psi, vx,
+            vy, r and mu_estimate).
 
         Returns
         -------
@@ -616,10 +616,9 @@ class LinearMpc:
         """
         t0 = time.perf_counter()
         p = self.params
-        if mu is not None:
-            if mu <= 0.0:
-                raise ValueError('mu: must be positive')
-            self._mu = float(mu)
+        mu = state.mu_estimate
+        if not mu > 0.0:
+            raise ValueError(f'mu_estimate: must be positive, got {mu!r}')
         u = max(state.vx, p.u_min)
         if self._ltv_mode:
             self._ds = u * p.Ts
@@ -639,7 +638,7 @@ class LinearMpc:
 
         nz = self._nz
         if self._ltv_mode:
-            lin = self._ltv(u, xi, kappa)
+            lin = self._ltv(u, xi, kappa, mu)
             self._use(lin)
             self._push_matrices()
             free = lin.free
@@ -654,9 +653,9 @@ class LinearMpc:
         # q = 2 M' W' (sqrt_q free) + G_u u_prev: of the free e_y, e_psi and of u_prev.
         self._q[:nz] = (2.0 * lin.M.T @ (lin.W.T @ (self._sqrt_q * free[:2].ravel()))
                         + lin.G_u @ self._u_prev)
-        bmax = beta_bound(p.beta_bound, self._mu, u)
-        alpha_max = p.slip_max_per_mu * self._mu
-        bounds = (alpha_max, alpha_max, p.yaw_rate_margin * self._mu * G / u, bmax)
+        bmax = beta_bound(p.beta_bound, mu, u)
+        alpha_max = p.slip_max_per_mu * mu
+        bounds = (alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min), bmax)
         # Free envelope outputs c_x' x + c_u' u_prev at their steps.
         c0 = (np.einsum('ks,sk->k', lin.c_x[self._env_of], free[:, self._env_step])
               + (self._c_u @ self._u_prev)[self._env_of])
@@ -666,7 +665,7 @@ class LinearMpc:
         amp = (self._u_prev / self._u_max)[self._per_block]
         lim = np.ones(self.nu)              # amplitude bounds now, normalized by u_max
         if self._mz_k is not None:
-            lim[self._mz_k] = (mz_bound(self.vehicle, u, self._mu, state.r)
+            lim[self._mz_k] = (mz_bound(self.vehicle, u, mu, state.r)
                                / self._u_max[self._mz_k])
         # A bound that falls faster than the rate limit can follow is met as fast as the rate
         # allows (the hard rows stay feasible).
@@ -676,14 +675,19 @@ class LinearMpc:
         # A held channel does not move, so its amplitude rows are void (it may sit anywhere).
         self._l[nz:2 * nz][self._frozen_z] = -_INF
         self._u[nz:2 * nz][self._frozen_z] = _INF
-        self._solver.update_vectors(self._q, self._l, self._u)
+        self._solver.update(q=self._q, lb=self._l, ub=self._u)
         # The first solve after reset has no plan to fall back on: the cold-start budget.
         res: QpSolution = self._solver.solve(cold=self._cold)
         self._cold = False
-        status, ok = res.status, res.ok
+        ok = res.ok
         v = res.x
-        if ok and not np.isfinite(v).all():
-            status, ok = 'nonfinite_fallback', False
+        if ok:
+            status = res.status
+        elif res.status in ('solved', 'solved_inaccurate'):
+            status = 'nonfinite_fallback'
+        else:
+            status = res.status + '_fallback'
+
         if ok:
             z = lin.M @ v[:nz]
             z[self._frozen_z] = 0.0        # exactly: the solvers meet z = 0 to their tolerance
@@ -720,7 +724,7 @@ class LinearMpc:
         return MpcResult(delta_f=float(out[0]), gamma_r=float(out[1]), delta_mz=float(out[2]),
                          fx_demand=fx, status=status, solved=ok, fallback=not ok,
                          iterations=res.iterations,
-                         solve_time_s=time.perf_counter() - t0, slack=slack,
+                         solve_time=time.perf_counter() - t0, slack=slack,
                          beta_bound=bmax, e_y=proj.e_y, e_psi=proj.e_psi,
                          predicted=predicted, predicted_xy=predicted_xy)
 

@@ -10,50 +10,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Literal
 
-from arc_tvc_plant.core.config import load, require
-
-
-@dataclass(frozen=True)
-class OsqpParams:
-    """OSQP settings; ``adaptive_rho_interval`` is fixed so that runs are deterministic."""
-
-    eps_abs: float = 1e-3
-    eps_rel: float = 1e-3
-    max_iter: int = 500
-    max_iter_cold: int = 4000
-    rho: float = 0.1
-    alpha: float = 1.6
-    adaptive_rho_interval: int = 25
-    check_termination: int = 5
-    scaling: int = 10
-    polishing: bool = False
-
-    def validate(self) -> None:
-        require(self.eps_abs > 0.0, 'eps_abs', 'must be positive')
-        require(self.eps_rel >= 0.0, 'eps_rel', 'must not be negative')
-        require(self.max_iter >= 1, 'max_iter', 'must be >= 1')
-        require(self.max_iter_cold >= self.max_iter, 'max_iter_cold', 'must be >= max_iter')
-        require(self.rho > 0.0, 'rho', 'must be positive')
-        require(0.0 < self.alpha < 2.0, 'alpha', 'must be in (0, 2)')
-        # 0 would select OSQP's automatic (time-based) interval: not reproducible.
-        require(self.adaptive_rho_interval >= 1, 'adaptive_rho_interval', 'must be >= 1')
-        require(self.check_termination >= 1, 'check_termination', 'must be >= 1')
-        require(self.scaling >= 0, 'scaling', 'must not be negative')
-
-
-@dataclass(frozen=True)
-class DaqpParams:
-    """DAQP settings: primal feasibility tolerance and active-set iteration limits."""
-
-    primal_tol: float = 1e-6
-    iter_limit: int = 200
-    iter_limit_cold: int = 2000
-
-    def validate(self) -> None:
-        require(self.primal_tol > 0.0, 'primal_tol', 'must be positive')
-        require(self.iter_limit >= 1, 'iter_limit', 'must be >= 1')
-        require(self.iter_limit_cold >= self.iter_limit, 'iter_limit_cold',
-                'must be >= iter_limit')
+from arc_tvc_core.config import load, require
+from arc_tvc_core.qp import DaqpSettings, OsqpSettings
+from arc_tvc_core.vehicle import TireSlopeFit
 
 
 @dataclass(frozen=True)
@@ -73,26 +32,6 @@ class SpeedParams:
 
 
 @dataclass(frozen=True)
-class TireSlope:
-    """The tire's eq. 9 secant-slope correction k per axle, for the LTV prediction.
-
-    ``k(x) = (1 + num . [x, x^2, ...]) / (1 + den . [x, x^2, ...])`` with x = |alpha| / mu,
-    fitted to the tire by ``scripts/fit_tire_slope --write``, which writes the same block into
-    the allocator's parameter file (both controllers see one tire).
-    """
-
-    front_num: tuple[float, ...] = ()
-    front_den: tuple[float, ...] = ()
-    rear_num: tuple[float, ...] = ()
-    rear_den: tuple[float, ...] = ()
-    x_max: float = 0.25       # rad, upper end of the fitted range of |alpha| / mu
-    source: str = ''          # command that produced the coefficients
-
-    def validate(self) -> None:
-        require(self.x_max > 0.0, 'x_max', 'must be positive')
-
-
-@dataclass(frozen=True)
 class MpcParams:
     """Horizons, weights, constraints and solver settings of the linear MPC.
 
@@ -105,34 +44,34 @@ class MpcParams:
     """
 
     Ts: float = 0.02
-    Np: int = 100
-    blocks: tuple[int, ...] = (1, 1, 2, 3, 5, 8, 10, 15, 20)
+    Np: int = 150
+    blocks: tuple[int, ...] = (1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30)
     q_ey: float = 3.0
     q_epsi: float = 3.0
-    r_du: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    r_du: tuple[float, float, float] = (1.0, 0.3, 1.0)
     r_u: tuple[float, float, float] = (0.0, 0.01, 0.01)
     slack_l1: float = 10.0
     slack_l2: float = 1.0e5
     beta_bound: Literal['eq27', 'eq26'] = 'eq27'
     beta_stride: int = 8
-    slip_max_per_mu: float = 0.085
-    yaw_rate_margin: float = 1.0
+    slip_max_per_mu: float = 0.15
+    yaw_rate_margin: float = 1.3
     envelope_stride: int = 8
-    envelope_start: int = 12
+    envelope_start: int = 20
     mz_rate_max: float = 40000.0
-    mz_limit: Literal['envelope', 'constant'] = 'envelope'
+    mz_limit: Literal['envelope', 'constant'] = 'constant'
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
     schedule_margin: float = 5.0
     project_window: float = 30.0
     solver: Literal['osqp', 'daqp'] = 'daqp'
-    prediction: Literal['linear', 'ltv'] = 'linear'
-    front_capacity: float = 1.0
-    ltv_stride: int = 1
-    osqp: OsqpParams = field(default_factory=OsqpParams)
-    daqp: DaqpParams = field(default_factory=DaqpParams)
+    prediction: Literal['linear', 'ltv'] = 'ltv'
+    front_capacity: float = 0.894
+    ltv_stride: int = 4
+    osqp: OsqpSettings = field(default_factory=OsqpSettings)
+    daqp: DaqpSettings = field(default_factory=DaqpSettings)
     speed: SpeedParams = field(default_factory=SpeedParams)
-    tire_slope: TireSlope = field(default_factory=TireSlope)
+    tire_slope: TireSlopeFit = field(default_factory=TireSlopeFit)
 
     @property
     def Nc(self) -> int:
@@ -165,8 +104,6 @@ class MpcParams:
         require(self.project_window > 0.0, 'project_window', 'must be positive')
         require(self.front_capacity > 0.0, 'front_capacity', 'must be positive')
         require(self.ltv_stride >= 1, 'ltv_stride', 'must be >= 1')
-        require(self.prediction != 'ltv' or len(self.tire_slope.front_den) >= 1, 'tire_slope',
-                'the ltv prediction needs the eq. 9 fit (scripts/fit_tire_slope --write)')
 
 
 def default_mpc_file() -> Path:

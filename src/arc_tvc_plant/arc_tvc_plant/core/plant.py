@@ -2,18 +2,22 @@
 
 ``Plant`` holds the state, the road friction per wheel and the last input; ``step(u)`` advances
 exactly one ``dt`` with ``u`` held. ``measure()`` returns what a car's sensors give the
-controllers, ``truth()`` the internal quantities for logging and KPIs. Optionally the friction
-follows the wheels over a road map (``set_road``) and actuator faults act at their times
-(``set_faults``); docs/faults.md.
+controllers (:class:`~arc_tvc_core.measurement.Measurement`), ``truth(u)`` the internal
+quantities for logging and KPIs with the input ``u`` the plant takes next
+(:class:`~arc_tvc_core.measurement.PlantTruth`). Optionally the friction follows the wheels
+over a road map (``set_road``), actuator faults act at their times (``set_faults``;
+docs/faults.md) and the road's grade and bank and a wind act on the car (``set_environment``;
+docs/plant.md).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
+from arc_tvc_core.faults import T_TOL, Faults
+from arc_tvc_core.measurement import Measurement, PlantTruth
 from arc_tvc_plant.core.dynamics import (
     AUX_ALPHA,
     AUX_CAMBER,
@@ -22,6 +26,7 @@ from arc_tvc_plant.core.dynamics import (
     AUX_FZ,
     AUX_KAPPA,
     AUX_MISC,
+    AUX_MZ,
     AUX_TLIM,
     AUX_TORQUE,
     IX_AX_LOAD,
@@ -40,102 +45,20 @@ from arc_tvc_plant.core.dynamics import (
     IX_Y,
     MISC_AX,
     MISC_AY,
-    MISC_DELTA_CMD,
-    MISC_GAMMA_CMD,
     N_AUX,
+    N_ENV,
     NU,
     NX,
     as_mu,
+    environment_tables,
+    environment_vector,
     evaluate,
     rk4_step,
+    road_slopes,
 )
-from arc_tvc_plant.core.faults import T_TOL, Faults
+from arc_tvc_plant.core.environment import Environment
 from arc_tvc_plant.core.params import PlantParams, pack_plant
 from arc_tvc_plant.core.road import RoadFriction
-
-
-@dataclass(frozen=True)
-class Measurement:
-    """What the car can measure (INS/GNSS pose, IMU, wheel-speed sensors, actuator encoders).
-
-    Attributes
-    ----------
-    t : float
-        Time [s].
-    x, y, psi : float
-        CG position [m] and heading [rad] in the ground frame.
-    vx, vy : float
-        Body-frame CG velocity [m/s].
-    r : float
-        Yaw rate [rad/s].
-    ax, ay : float
-        Body-frame CG acceleration without gravity [m/s^2]: ax = dvx/dt - vy r,
-        ay = dvy/dt + vx r.
-    omega : ndarray, shape (4,)
-        Wheel speeds [rad/s], FL, FR, RL, RR.
-    delta : float
-        Actual road-wheel steer angle [rad].
-    gamma : float
-        Actual rear camber actuator angle [rad] (paper's sign).
-    """
-
-    t: float
-    x: float
-    y: float
-    psi: float
-    vx: float
-    vy: float
-    r: float
-    ax: float
-    ay: float
-    omega: np.ndarray
-    delta: float
-    gamma: float
-
-    @property
-    def beta(self) -> float:
-        """Sideslip angle of the CG [rad]."""
-        return math.atan2(self.vy, self.vx)
-
-
-@dataclass(frozen=True)
-class Truth:
-    """Plant internals for logging and KPIs (arrays of shape (4,), order FL, FR, RL, RR).
-
-    Attributes
-    ----------
-    fx, fy : ndarray
-        MF tire forces in the wheel frame [N] (rolling resistance not included).
-    fz : ndarray
-        Vertical loads [N].
-    alpha : ndarray
-        Lagged (force-producing) slip angles [rad].
-    kappa : ndarray
-        Lagged slip ratios [-].
-    camber : ndarray
-        Inclination angle to the road [rad] (actuator + roll camber).
-    roll, roll_rate : float
-        Sprung-mass roll angle [rad] and rate [rad/s].
-    torque : ndarray
-        Applied motor torques [N*m].
-    torque_limit : ndarray
-        Motor envelope at the current wheel speeds [N*m].
-    delta_cmd, gamma_cmd : float
-        Steer and camber commands after amplitude clipping [rad].
-    """
-
-    fx: np.ndarray
-    fy: np.ndarray
-    fz: np.ndarray
-    alpha: np.ndarray
-    kappa: np.ndarray
-    camber: np.ndarray
-    roll: float
-    roll_rate: float
-    torque: np.ndarray
-    torque_limit: np.ndarray
-    delta_cmd: float
-    gamma_cmd: float
 
 
 class Plant:
@@ -161,9 +84,13 @@ class Plant:
         self._mu = as_mu(mu)
         self._x = np.zeros(NX)
         self._u = np.zeros(NU)
+        self._u_taken = np.zeros(NU)
         self._k = 0
         self._road: RoadFriction | None = None
         self._faults = Faults()
+        self._environment = Environment()
+        self._env = np.zeros(N_ENV)
+        self._profiles: tuple[np.ndarray, ...] | None = None
         self.reset(0.0)
 
     def reset(self, vx0: float, x0: float = 0.0, y0: float = 0.0, psi0: float = 0.0) -> None:
@@ -177,10 +104,13 @@ class Plant:
         x[IX_OMEGA:IX_OMEGA + 4] = vx0 / self.params.vehicle.r_w
         self._x = x
         self._u = np.zeros(NU)
+        self._u_taken = np.zeros(NU)
         self._k = 0
         self._arm_faults()
         if self._road is not None:
             self._road.under_wheels(self._x, self._P, self._mu)
+        if self._profiles is not None:
+            road_slopes(self._x, *self._profiles, self._env)
         for _ in range(3):  # fixed point: loads consistent with the coasting deceleration
             aux = self._evaluate()[1]
             self._x[IX_AX_LOAD] = aux[AUX_MISC, MISC_AX]
@@ -199,6 +129,22 @@ class Plant:
         self._road = road
         if road is not None:
             road.under_wheels(self._x, self._P, self._mu)
+
+    def set_environment(self, environment: Environment | None) -> None:
+        """Road grade and bank along ground X and a constant wind (None: level, still air).
+
+        Grade and bank are evaluated under the CG at the pose that starts every step and held
+        over it (as the road friction); the wind is constant. The controllers are not told.
+        """
+        environment = environment or Environment()
+        self._environment = environment
+        self._env = environment_vector(environment, self._x)
+        self._profiles = environment_tables(environment) if environment.varying else None
+
+    @property
+    def environment(self) -> Environment:
+        """The environment in effect (:meth:`set_environment`)."""
+        return self._environment
 
     def set_faults(self, faults: Faults) -> None:
         """Actuator faults applied physically when the simulated time reaches them.
@@ -239,13 +185,14 @@ class Plant:
         u = np.asarray(u, dtype=np.float64)
         if u.shape != (NU,) or not np.all(np.isfinite(u)):
             raise ValueError(f'u: expected 6 finite values, got {u!r}')
+        self._u_taken = u.copy()
         self._u = u.copy()
         if self._faulty:
             for i in self._failed_idx:
                 self._u[2 + i] = 0.0
             if self._gamma_hold is not None:
                 self._u[1] = self._gamma_hold
-        self._x = rk4_step(self._x, self._u, self._P, self._TP, self._mu, self.dt)
+        self._x = rk4_step(self._x, self._u, self._P, self._TP, self._mu, self._env, self.dt)
         if self._faulty:
             # Pinned, not left to the lags: zero torque and the held angle stay exact.
             for i in self._failed_idx:
@@ -255,6 +202,8 @@ class Plant:
         if self._road is not None:
             # For the next step, and so that measure()/truth() see the friction of this pose.
             self._road.under_wheels(self._x, self._P, self._mu)
+        if self._profiles is not None:
+            road_slopes(self._x, *self._profiles, self._env)
         self._k += 1
         if self._pending and self.t >= self._pending[0][0] - T_TOL:
             self._apply_due_faults()
@@ -284,27 +233,67 @@ class Plant:
     def _evaluate(self) -> tuple[np.ndarray, np.ndarray]:
         dx = np.empty(NX)
         aux = np.empty((N_AUX, 4))
-        evaluate(self._x, self._u, self._P, self._TP, self._mu, dx, aux)
+        evaluate(self._x, self._u, self._P, self._TP, self._mu, self._env, dx, aux)
         return dx, aux
 
-    def measure(self) -> Measurement:
-        """Sensor view of the current state (accelerations with the last input held)."""
+    def measure(self, mu_estimate: float | None = None) -> Measurement:
+        """Sensor view of the current state (accelerations with the last input held).
+
+        ``mu_estimate`` is the friction estimate the car's estimator gives with it: the plant
+        does not estimate, the caller says which (a run: the scenario's, docs/interfaces.md);
+        None gives the true friction under the car (the mean over its four wheels).
+        """
+        if mu_estimate is None:
+            mu_estimate = float(self._mu.mean())
         x = self._x
         aux = self._evaluate()[1]
         return Measurement(
             t=self.t, x=float(x[IX_X]), y=float(x[IX_Y]), psi=float(x[IX_PSI]),
             vx=float(x[IX_VX]), vy=float(x[IX_VY]), r=float(x[IX_R]),
             ax=float(aux[AUX_MISC, MISC_AX]), ay=float(aux[AUX_MISC, MISC_AY]),
-            omega=x[IX_OMEGA:IX_OMEGA + 4].copy(), delta=float(x[IX_DELTA]),
-            gamma=float(x[IX_GAMMA]))
+            omega=x[IX_OMEGA:IX_OMEGA + 4].copy(), delta_f=float(x[IX_DELTA]),
+            gamma_r=float(x[IX_GAMMA]), mu_estimate=float(mu_estimate))
 
-    def truth(self) -> Truth:
-        """Plant internals at the current state with the last input held."""
+    def truth(self, u: np.ndarray | None = None) -> PlantTruth:
+        """Plant internals at the current state, and the input over the step that starts here.
+
+        Parameters
+        ----------
+        u : ndarray, shape (6,), optional
+            The input the plant takes next (default: the last one it took), reported as
+            ``delta_cmd``, ``gamma_cmd`` and ``torque_cmd`` as taken: before the plant's
+            amplitude clip, motor envelope and actuator faults, whose effect shows in the
+            actual angles and ``torque``. The internals do not depend on it (the actuators
+            lag their commands).
+        """
+        taken = self._u_taken if u is None else np.asarray(u, dtype=np.float64)
         aux = self._evaluate()[1]
-        return Truth(
-            fx=aux[AUX_FX].copy(), fy=aux[AUX_FY].copy(), fz=aux[AUX_FZ].copy(),
+        return PlantTruth(
+            fx=aux[AUX_FX].copy(), fy=aux[AUX_FY].copy(), mz=aux[AUX_MZ].copy(),
+            fz=aux[AUX_FZ].copy(),
             alpha=aux[AUX_ALPHA].copy(), kappa=aux[AUX_KAPPA].copy(),
             camber=aux[AUX_CAMBER].copy(), roll=float(self._x[IX_PHI]),
             roll_rate=float(self._x[IX_PHI_DOT]), torque=aux[AUX_TORQUE].copy(),
-            torque_limit=aux[AUX_TLIM].copy(), delta_cmd=float(aux[AUX_MISC, MISC_DELTA_CMD]),
-            gamma_cmd=float(aux[AUX_MISC, MISC_GAMMA_CMD]))
+            torque_limit=aux[AUX_TLIM].copy(), delta_cmd=float(taken[0]),
+            gamma_cmd=float(taken[1]), torque_cmd=taken[2:].copy())
+
+
+def build_plant(params: PlantParams, dt: float, mu: float, speed: float,
+                pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
+                faults: Faults | None = None, road: RoadFriction | None = None,
+                environment: Environment | None = None) -> Plant:
+    """A plant ready to run: straight at ``speed`` [m/s] from ``pose`` (x, y, psi) [m, m, rad].
+
+    ``mu`` is the uniform road friction, ``road`` (optional) the friction map over it,
+    ``faults`` the actuator faults of the run (docs/faults.md; None: none), ``environment``
+    the road's grade and bank and the wind (None: level road, still air). The harness and the
+    plant node build their plant with this one function.
+    """
+    plant = Plant(params, dt=dt, mu=mu)
+    if environment is not None:
+        plant.set_environment(environment)
+    plant.reset(speed, *pose)
+    if road is not None:
+        plant.set_road(road)
+    plant.set_faults(faults or Faults())
+    return plant

@@ -14,10 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
+from arc_tvc_core.configs import CONFIG_LABELS, CONFIGS
+from arc_tvc_core.vehicle import G, load_vehicle
 from arc_tvc_plant.core.params import load_plant_params, pack_plant
-from arc_tvc_plant.core.vehicle import G, load_vehicle
 from arc_tvc_sim.core.harness import RunResult, reference_path, road_friction, run_closed_loop
-from arc_tvc_sim.core.kpis import compute_kpis
+from arc_tvc_sim.core.kpis import compute_kpis, merge_recorded
 from arc_tvc_sim.core.optimal import reference
 from arc_tvc_sim.core.report import (
     PAPER_TABLE2,
@@ -32,7 +33,7 @@ from arc_tvc_sim.core.report import (
     table3,
     write_json,
 )
-from arc_tvc_sim.core.scenario import CONFIG_LABELS, CONFIGS, Scenario
+from arc_tvc_sim.core.scenario import Scenario
 
 # Claims of the paper at 140 km/h dry (AFS+TVC+AC against AFS), in %.
 PAPER_CLAIMS = {'e_y_rms_m': 32.0, 'e_y_max_m': 27.0, 'delta_f_max_deg': 27.0}
@@ -45,8 +46,8 @@ BACKEND_LABELS = {'inprocess': 'In-process closed loop',
 def save_run(result: RunResult, out_dir: Path, backend: str = 'inprocess') -> dict:
     """Write ``kpis.json`` and ``log.npz`` of a run into ``out_dir``; return the KPIs."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    kpis = compute_kpis(result.log, result.scenario, result.config, result.path,
-                        result.scenario.vehicle(load_vehicle()))
+    kpis = merge_recorded(compute_kpis(result.log, result.scenario, result.config, result.path,
+                                       result.scenario.vehicle(load_vehicle())), result.recorded)
     kpis['backend'] = backend
     kpis['wall_time_s'] = result.wall_time
     write_json(out_dir / 'kpis.json', kpis)

@@ -8,15 +8,18 @@ format of :mod:`arc_tvc_sim.core.log`. Definitions (docs/reproduction.md):
 - ``a_y_max_g``, ``beta_max_deg``, ``delta_f_max_deg`` use the measured (actual) values.
 - ``control_effort`` is eq. 32 integrated over the window with the *commands* held per tick (zero-
   order hold, so the rectangle rule is exact), normalized by delta_max, gamma_max and T_max of
-  the vehicle file.
+  the vehicle file. The commands are the plant's input as it took them (the log's command
+  columns: its truth).
 - ``spin_out``: |beta| > 15 deg or |e_psi| > 45 deg at any time of the run.
 - ``cones_hit``: ISO 3888-1 cones touched by the vehicle footprint; ``gates_passed``: gated
   sections (of 3) the footprint stayed inside (:mod:`.iso3888`); both None (null) on paths
   other than the DLC.
 - ``faults``: what the scenario injected and when (:func:`fault_events`); ``fallbacks``: per
   controller, how often it entered its fallback and for how long (:func:`fallbacks`);
-  ``rejected_inputs``: rejected input messages per node and reason, {} here (the in-process
-  harness has no messages; a bag's /diagnostics fill it, docs/faults.md).
+  ``rejected_inputs``: rejected input messages per node and reason, ``undecodable_messages``:
+  recorded messages per topic that do not decode, ``data_gaps``: per topic, the stretches of
+  recorded data missing (:mod:`.gaps`); all {} here (the in-process harness has no messages; a
+  bag fills them, docs/faults.md).
 """
 
 from __future__ import annotations
@@ -27,8 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from arc_tvc_mpc.core.reference import ReferencePath
-from arc_tvc_plant.core.vehicle import G, VehicleParams
+from arc_tvc_core.path import ReferencePath
+from arc_tvc_core.vehicle import G, VehicleParams
 from arc_tvc_sim.core.iso3888 import Footprint, cones_hit, gates_passed
 from arc_tvc_sim.core.scenario import Scenario
 
@@ -118,7 +121,7 @@ def fault_events(log: dict[str, np.ndarray], scenario: Scenario,
         t_f = faults.camber_stuck.t
         at = np.flatnonzero(t >= t_f - 1e-9)
         out.append({'type': 'camber_stuck', 't_s': t_f,
-                    'angle_rad': float(log['gamma'][at[0]]) if at.size else None,
+                    'angle_rad': float(log['gamma_r'][at[0]]) if at.size else None,
                     'told_controllers': True})
     if faults.mu_step is not None:
         step = faults.mu_step
@@ -200,8 +203,8 @@ def compute_kpis(log: dict[str, np.ndarray], scenario: Scenario, config: str,
         'e_psi_max_rad': abs_max(e_psi[w]),
         'a_y_max_g': abs_max(log['ay'][w]) / G,
         'beta_max_deg': math.degrees(abs_max(log['beta'][w])),
-        'delta_f_max_deg': math.degrees(abs_max(log['delta'][w])),
-        'control_effort': control_effort(log['delta_cmd'][w], log['gamma_cmd'][w],
+        'delta_f_max_deg': math.degrees(abs_max(log['delta_f'][w])),
+        'control_effort': control_effort(log['delta_f_cmd'][w], log['gamma_r_cmd'][w],
                                          log['torque_cmd'][w], dt, vehicle.delta_max,
                                          vehicle.gamma_max, vehicle.T_max),
         'control_effort_limits': {'delta_max_rad': vehicle.delta_max,
@@ -222,8 +225,20 @@ def compute_kpis(log: dict[str, np.ndarray], scenario: Scenario, config: str,
         'fallbacks': fallbacks(log, dt),
         'faults': fault_events(log, scenario, vehicle),
         'rejected_inputs': {},
+        'undecodable_messages': {},
+        'data_gaps': {},
         'sideslip_slack_active_pct': float(
             100.0 * np.mean(log['mpc_slack'][np.isfinite(log['mpc_time'])] > 1e-6)),
         'mode_share_pct': {str(m): float(100.0 * np.mean(log['mode'] == m)) for m in (1, 2, 3)},
         'duration_s': float(log['t'][-1] + dt) if len(log['t']) else 0.0,
     }
+
+
+def merge_recorded(kpis: dict, recorded: dict) -> dict:
+    """``kpis`` with what a recorded run's bag adds (``arc_tvc_sim.sil.recorded_kpis``).
+
+    Its keys replace those of the log's KPIs, but for ``fallbacks``, which gets the watchdogs'
+    episodes beside the controllers' own.
+    """
+    fallbacks = {**kpis.get('fallbacks', {}), **recorded.get('fallbacks', {})}
+    return {**kpis, **recorded, 'fallbacks': fallbacks}

@@ -57,13 +57,14 @@ import clarabel
 import numpy as np
 import scipy.sparse as sp
 
-from arc_tvc_mpc.core.mpc import BETA_EQ27_COEF
+from arc_tvc_core.limits import beta_max
+from arc_tvc_core.vehicle import motor_torque_limit
 from arc_tvc_plant.core.dynamics import IX_OMEGA, IX_PSI, IX_VX, IX_VY, IX_X, IX_Y
+from arc_tvc_plant.core.kernels import N_ENV
 from arc_tvc_plant.core.params import pack_plant
-from arc_tvc_plant.core.vehicle import G, motor_torque_limit
 from arc_tvc_sim.core.harness import Stack, build_stack, run_closed_loop
 from arc_tvc_sim.core.kpis import compute_kpis, path_errors, rms
-from arc_tvc_sim.core.log import empty_log
+from arc_tvc_sim.core.log import MEASURED_COLUMNS, TRUTH_COLUMNS, empty_log
 from arc_tvc_sim.core.rollout import N_DRIVE, simulate, simulate_perturbed
 from arc_tvc_sim.core.scenario import Scenario
 
@@ -150,6 +151,7 @@ class _Problem:
     P: np.ndarray
     TP: np.ndarray
     mu: np.ndarray
+    env: np.ndarray              # flat, windless road (the kernels' environment vector)
     dt: float
     steps: int
     n: int
@@ -210,13 +212,16 @@ class OptimalResult:
 
 def plant_inputs(log: dict[str, np.ndarray]) -> np.ndarray:
     """Plant inputs per tick (n, 6) of a logged run: the commands the plant received."""
-    return np.column_stack([log['delta_cmd'], log['gamma_cmd'], log['torque_cmd']])
+    return np.column_stack([log['delta_f_cmd'], log['gamma_r_cmd'], log['torque_cmd']])
 
 
 def _problem(scenario: Scenario, config: str) -> _Problem:
     if scenario.faults.any:
         raise ValueError(f'{scenario.name}: optimal tracking needs a scenario without faults '
                          '(the optimized commands replace the controllers that react to them)')
+    if scenario.environment.any:
+        raise ValueError(f'{scenario.name}: optimal tracking needs a flat road without wind '
+                         '(environment)')
     stack = build_stack(scenario, config)
     plant = stack.plant
     P, TP = pack_plant(plant.params)
@@ -231,10 +236,11 @@ def _problem(scenario: Scenario, config: str) -> _Problem:
     drive[:] = (speed.kp, speed.ki, speed.ax_max, speed.integral_max, vehicle.m,
                 stack.mpc.params.Ts, rates.ticks_per_mpc, vehicle.r_w)
     return _Problem(
-        stack=stack, x0=plant.state, P=P, TP=TP, mu=plant.mu, dt=plant.dt,
+        stack=stack, x0=plant.state, P=P, TP=TP, mu=plant.mu, env=np.zeros(N_ENV),
+        dt=plant.dt,
         steps=rates.steps_per_tick, n=round(scenario.duration * rates.allocator_hz),
         x_start=scenario.kpi_window_x[0], drive=drive, v_ref_x=ref.x, v_ref_v=ref.speed,
-        beta_max=math.atan(BETA_EQ27_COEF * scenario.mu * G),
+        beta_max=beta_max(scenario.controller_mu),
         t_lim=lambda omega: motor_torque_limit(omega, vehicle.T_max, vehicle.omega_base),
         tick=1.0 / rates.allocator_hz)
 
@@ -242,13 +248,13 @@ def _problem(scenario: Scenario, config: str) -> _Problem:
 def drive_torque(stack: Stack, log: dict[str, np.ndarray]) -> np.ndarray:
     """Per-wheel torque [N*m] (n,) of the equal split of a closed loop's logged F_xd."""
     r_w = stack.plant.params.vehicle.r_w
-    return log['fx_demand'] / (2.0 * np.cos(log['delta']) + 2.0) * r_w
+    return log['fx_demand'] / (2.0 * np.cos(log['delta_f']) + 2.0) * r_w
 
 
 def _evaluate(pb: _Problem, U: np.ndarray, settings: OptimalSettings,
               hint: np.ndarray | None = None) -> _Eval:
-    X, Ua, D = simulate(pb.x0, U, pb.steps, pb.P, pb.TP, pb.mu, pb.dt, pb.drive, pb.v_ref_x,
-                        pb.v_ref_v)
+    X, Ua, D = simulate(pb.x0, U, pb.steps, pb.P, pb.TP, pb.mu, pb.env, pb.dt, pb.drive,
+                        pb.v_ref_x, pb.v_ref_v)
     Xl = X[:pb.n]                       # the log's rows: the state measured at each tick
     path = pb.stack.path
     if hint is None:
@@ -336,7 +342,7 @@ def _jacobian(pb: _Problem, ev: _Eval, basis: _Basis) -> tuple[np.ndarray, np.nd
     values = np.zeros((len(vals), max(1, max(lengths))))
     for j, v in enumerate(vals):
         values[j, :v.size] = v
-    S = simulate_perturbed(ev.X, ev.D, ev.U, pb.steps, pb.P, pb.TP, pb.mu, pb.dt, pb.drive,
+    S = simulate_perturbed(ev.X, ev.D, ev.U, pb.steps, pb.P, pb.TP, pb.mu, pb.env, pb.dt, pb.drive,
                            pb.v_ref_x, pb.v_ref_v, np.array(starts, dtype=np.int64),
                            np.array(weights), values, np.array(lengths, dtype=np.int64), k_end,
                            _OUT_IX)
@@ -522,20 +528,20 @@ def replay(stack: Stack, U: np.ndarray) -> dict[str, np.ndarray]:
     n = U.shape[0]
     log = empty_log(n)
     for k in range(n):
-        m = plant.measure()
-        truth = plant.truth()
-        for name in ('t', 'x', 'y', 'psi', 'vx', 'vy', 'r', 'ax', 'ay', 'delta', 'gamma'):
+        m = plant.measure(scenario.controller_mu)
+        truth = plant.truth(U[k])
+        for name in MEASURED_COLUMNS:
             log[name][k] = getattr(m, name)
         log['beta'][k] = m.beta
         log['omega'][k] = m.omega
-        for name in ('fx', 'fy', 'fz', 'alpha', 'kappa', 'camber', 'roll'):
+        for name in TRUTH_COLUMNS:
             log[name][k] = getattr(truth, name)
         log['motor_torque'][k] = truth.torque
+        log['delta_f_cmd'][k] = truth.delta_cmd
+        log['gamma_r_cmd'][k] = truth.gamma_cmd
+        log['torque_cmd'][k] = truth.torque_cmd
         for _ in range(scenario.rates.steps_per_tick):
             plant.step(U[k])
-    log['delta_cmd'][:] = U[:, 0]
-    log['gamma_cmd'][:] = U[:, 1]
-    log['torque_cmd'][:] = U[:, 2:]
     log['mode'][:] = 0.0
     return log
 

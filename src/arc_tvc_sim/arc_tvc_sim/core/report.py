@@ -17,8 +17,9 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from arc_tvc_plant.core.vehicle import WHEELS, G  # noqa: E402
-from arc_tvc_sim.core.scenario import CONFIG_LABELS, CONFIGS  # noqa: E402
+from arc_tvc_core.configs import CONFIG_LABELS, CONFIGS  # noqa: E402
+from arc_tvc_core.vehicle import WHEELS, G  # noqa: E402
+from arc_tvc_sim.core import gaps  # noqa: E402
 
 # Paper Table 2 (140 km/h DLC, mu = 0.85), per configuration in CONFIGS order.
 PAPER_TABLE2 = {
@@ -131,7 +132,10 @@ def describe_fault(event: dict) -> str:
 
 
 def robustness_lines(kpis: dict[str, dict]) -> list[str]:
-    """Markdown list: faults injected, fallbacks, rejected inputs and solver failures."""
+    """Markdown list: faults, fallbacks, rejected inputs, solver failures, what a bag lacks.
+
+    What a recorded run's bag lacks: undecodable messages and data gaps (when there are any).
+    """
     configs = [c for c in CONFIGS if c in kpis]
     first = kpis[configs[0]]
     lines = ['- Faults injected:' + (' none' if not first['faults'] else '')]
@@ -146,6 +150,12 @@ def robustness_lines(kpis: dict[str, dict]) -> list[str]:
             for node, reasons in k['rejected_inputs'].items()))
         lines.append(f'- {CONFIG_LABELS[c]}: fallbacks {fb}; solver failures {sf}; rejected '
                      f'inputs {rejected}.')
+        undecodable = k.get('undecodable_messages') or {}
+        if undecodable:
+            lines.append('  - undecodable messages skipped (no node used them): ' + ', '.join(
+                f'{topic} {n}' for topic, n in undecodable.items()) + '.')
+        lines += [f'  - data gap: {gaps.describe(topic, entry)}.'
+                  for topic, entry in (k.get('data_gaps') or {}).items()]
     return lines
 
 
@@ -182,12 +192,12 @@ def figure_faults(fault: dict, nominal: dict, events: list[dict], out: Path,
         axes[0].plot(nominal['t'], nominal['motor_torque'][:, i], '--', color=colors[i],
                      lw=0.8, label=f'{name.upper()} nominal')
     _style(axes[0], 'motor torque [N*m]')
-    axes[1].plot(fault['t'], fault['mz_demand'], color=colors[0], label='demanded, fault')
+    axes[1].plot(fault['t'], fault['delta_mz'], color=colors[0], label='demanded, fault')
     axes[1].plot(fault['t'], fault['mz_achieved'], color=colors[1], label='achieved, fault')
     axes[1].plot(nominal['t'], nominal['mz_achieved'], '--', color=colors[1], lw=0.8,
                  label='achieved, nominal')
     _style(axes[1], 'yaw moment [N*m]')
-    for ax, key, ylabel in ((axes[2], 'gamma', 'rear camber gamma_r [deg]'),
+    for ax, key, ylabel in ((axes[2], 'gamma_r', 'rear camber gamma_r [deg]'),
                             (axes[3], 'beta', 'sideslip beta [deg]')):
         ax.plot(fault['t'], np.degrees(fault[key]), label='fault')
         ax.plot(nominal['t'], np.degrees(nominal[key]), '--', lw=0.8, label='nominal')
@@ -196,14 +206,24 @@ def figure_faults(fault: dict, nominal: dict, events: list[dict], out: Path,
         for ax in axes:
             if event['t_s'] is not None:
                 ax.axvline(event['t_s'], color='k', ls=':', lw=1.0)
-    for ax in axes:
-        ax.legend(fontsize=7, loc='upper right', ncol=2)
-    axes[-1].set_xlabel('t [s]')
-    axes[0].set_title(label)
+    return _save_time_series(fig, axes, label, out, dict(fontsize=7, ncol=2))
+
+
+def _save(fig, out: Path) -> Path:
+    """Write ``fig`` to ``out`` (PNG) and free it."""
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def _save_time_series(fig, axes, label: str, out: Path, legend: dict) -> Path:
+    """A column of time plots: a legend on each, time below the last, the title above."""
+    for ax in axes:
+        ax.legend(loc='upper right', **legend)
+    axes[-1].set_xlabel('t [s]')
+    axes[0].set_title(label)
+    return _save(fig, out)
 
 
 def _style(ax, ylabel: str) -> None:
@@ -230,10 +250,7 @@ def figure_tracking(runs: dict, path, out: Path) -> Path:
     ax2.set_xlabel('X [m]')
     ax1.set_xlim(0.0, 250.0)
     ax1.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def figure_states(runs: dict, out: Path) -> Path:
@@ -242,8 +259,8 @@ def figure_states(runs: dict, out: Path) -> Path:
     panels = [('beta', 'sideslip beta [deg]', np.degrees),
               ('r', 'yaw rate r [deg/s]', np.degrees),
               ('ay', 'a_y [g]', lambda v: v / G),
-              ('delta', 'front steer delta_f [deg]', np.degrees),
-              ('gamma', 'rear camber gamma_r [deg]', np.degrees)]
+              ('delta_f', 'front steer delta_f [deg]', np.degrees),
+              ('gamma_r', 'rear camber gamma_r [deg]', np.degrees)]
     for ax, (key, label, conv) in zip(axes.flat, panels):
         for config, log in runs.items():
             ax.plot(log['t'], conv(log[key]), label=CONFIG_LABELS[config])
@@ -257,23 +274,20 @@ def figure_states(runs: dict, out: Path) -> Path:
     axes.flat[0].legend(fontsize=8)
     for ax in axes[-1]:
         ax.set_xlabel('t [s]')
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def figure_allocator(log: dict, out: Path, label: str) -> Path:
     """Fig. 8: camber command vs actual, yaw moment demanded vs achieved, forces, modes."""
     fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
     t = log['t']
-    axes[0].plot(t, np.degrees(log['delta']), label='delta_f actual')
-    axes[0].plot(t, np.degrees(log['delta_cmd']), '--', label='delta_f command')
+    axes[0].plot(t, np.degrees(log['delta_f']), label='delta_f actual')
+    axes[0].plot(t, np.degrees(log['delta_f_cmd']), '--', label='delta_f command')
     _style(axes[0], 'steer [deg]')
-    axes[1].plot(t, np.degrees(log['gamma_cmd']), '--', label='command')
-    axes[1].plot(t, np.degrees(log['gamma']), label='actual')
+    axes[1].plot(t, np.degrees(log['gamma_r_cmd']), '--', label='command')
+    axes[1].plot(t, np.degrees(log['gamma_r']), label='actual')
     _style(axes[1], 'rear camber [deg]')
-    axes[2].plot(t, log['mz_demand'], '--', label='demanded dMz')
+    axes[2].plot(t, log['delta_mz'], '--', label='demanded dMz')
     axes[2].plot(t, log['mz_achieved'], label='achieved')
     _style(axes[2], 'yaw moment [N*m]')
     for i, name in enumerate(('FL', 'FR', 'RL', 'RR')):
@@ -283,14 +297,7 @@ def figure_allocator(log: dict, out: Path, label: str) -> Path:
     ax_mode.step(t, log['mode'], 'k', where='post', lw=0.8, alpha=0.6)
     ax_mode.set_ylabel('mode')
     ax_mode.set_yticks([1, 2, 3])
-    for ax in axes:
-        ax.legend(fontsize=8, loc='upper right')
-    axes[-1].set_xlabel('t [s]')
-    axes[0].set_title(label)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save_time_series(fig, axes, label, out, dict(fontsize=8))
 
 
 def write_json(path: Path, data: dict) -> None:
@@ -315,8 +322,8 @@ def figure_commands(runs: dict, out: Path, title: str) -> Path:
     for j, (label, log) in enumerate(runs.items()):
         ls = styles[j % len(styles)]
         t = log['t']
-        axes[0].plot(t, np.degrees(log['delta_cmd']), ls, color=colors[0], label=label)
-        axes[1].plot(t, np.degrees(log['gamma_cmd']), ls, color=colors[1], label=label)
+        axes[0].plot(t, np.degrees(log['delta_f_cmd']), ls, color=colors[0], label=label)
+        axes[1].plot(t, np.degrees(log['gamma_r_cmd']), ls, color=colors[1], label=label)
         for i, name in enumerate(WHEELS):
             axes[2].plot(t, log['torque_cmd'][:, i], ls, color=colors[2 + i], lw=1.0,
                          label=f'{name.upper()} {label}')
@@ -331,10 +338,7 @@ def figure_commands(runs: dict, out: Path, title: str) -> Path:
         ax.legend(fontsize=7, loc='upper right', ncol=2)
     axes[-1].set_xlabel('t [s]')
     axes[0].set_title(title)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def figure_convergence(history: list[dict], out: Path, title: str) -> Path:
@@ -353,7 +357,4 @@ def figure_convergence(history: list[dict], out: Path, title: str) -> Path:
     ax.set_xlabel('iteration (all levels)')
     ax.set_title(title)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out)

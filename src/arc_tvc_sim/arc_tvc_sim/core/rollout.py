@@ -46,8 +46,9 @@ def _drive(k: int, x: np.ndarray, drive: np.ndarray, v_ref_x: np.ndarray, v_ref_
 
 @numba.njit
 def simulate(x0: np.ndarray, U: np.ndarray, steps: int, P: np.ndarray, TP: np.ndarray,
-             mu: np.ndarray, dt: float, drive: np.ndarray, v_ref_x: np.ndarray,
-             v_ref_v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+             mu: np.ndarray, env: np.ndarray, dt: float, drive: np.ndarray,
+             v_ref_x: np.ndarray, v_ref_v: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Run the plant from ``x0`` with U[k] plus the speed controller's drive over tick k.
 
     Parameters
@@ -60,6 +61,8 @@ def simulate(x0: np.ndarray, U: np.ndarray, steps: int, P: np.ndarray, TP: np.nd
         Plant steps of ``dt`` [s] per tick.
     P, TP, mu
         Packed chassis, packed tires (4, N_PACK), friction per wheel (4,).
+    env : ndarray, shape (N_ENV,)
+        Environment vector of the kernels, held over the run (a flat, windless road: zeros).
     dt : float
         Plant step [s].
     drive : ndarray, shape (N_DRIVE,)
@@ -96,7 +99,7 @@ def simulate(x0: np.ndarray, U: np.ndarray, steps: int, P: np.ndarray, TP: np.nd
             u[2 + i] += t_drive
         Ua[k] = u
         for _ in range(steps):
-            rk4_into(x, u, P, TP, mu, dt, ws, aux)
+            rk4_into(x, u, P, TP, mu, env, dt, ws, aux)
         X[k + 1] = x
     D[n] = state
     return X, Ua, D
@@ -104,8 +107,8 @@ def simulate(x0: np.ndarray, U: np.ndarray, steps: int, P: np.ndarray, TP: np.nd
 
 @numba.njit
 def simulate_perturbed(X: np.ndarray, D: np.ndarray, U: np.ndarray, steps: int,
-                       P: np.ndarray, TP: np.ndarray, mu: np.ndarray, dt: float,
-                       drive: np.ndarray, v_ref_x: np.ndarray, v_ref_v: np.ndarray,
+                       P: np.ndarray, TP: np.ndarray, mu: np.ndarray, env: np.ndarray,
+                       dt: float, drive: np.ndarray, v_ref_x: np.ndarray, v_ref_v: np.ndarray,
                        start: np.ndarray, weights: np.ndarray, values: np.ndarray,
                        length: np.ndarray, k_end: int, out_ix: np.ndarray) -> np.ndarray:
     """Batch of runs, each ``U`` plus one local perturbation, continued from the base run.
@@ -123,7 +126,7 @@ def simulate_perturbed(X: np.ndarray, D: np.ndarray, U: np.ndarray, steps: int,
         Base run's states and controller states (:func:`simulate`).
     U : ndarray, shape (n, 6)
         Base run's commands (drive excluded).
-    steps, P, TP, mu, dt, drive, v_ref_x, v_ref_v
+    steps, P, TP, mu, env, dt, drive, v_ref_x, v_ref_v
         As :func:`simulate`.
     start : ndarray of int64, shape (m,)
         First perturbed tick of each run.
@@ -168,7 +171,7 @@ def simulate_perturbed(X: np.ndarray, D: np.ndarray, U: np.ndarray, steps: int,
             for i in range(4):
                 u[2 + i] += t_drive
             for _ in range(steps):
-                rk4_into(x, u, P, TP, mu, dt, ws, aux)
+                rk4_into(x, u, P, TP, mu, env, dt, ws, aux)
             for i in range(c):
                 out[j, k + 1, i] = x[out_ix[i]]
     return out

@@ -1,0 +1,27 @@
+// generated from rosidl_typesupport_introspection_cpp/resource/idl__rosidl_typesupport_introspection_cpp.h.em
+// with input from ackermann_msgs:msg/AckermannDrive.idl
+// generated code does not contain a copyright notice
+
+#ifndef ACKERMANN_MSGS__MSG__DETAIL__ACKERMANN_DRIVE__ROSIDL_TYPESUPPORT_INTROSPECTION_CPP_HPP_
+#define ACKERMANN_MSGS__MSG__DETAIL__ACKERMANN_DRIVE__ROSIDL_TYPESUPPORT_INTROSPECTION_CPP_HPP_
+
+
+#include "rosidl_runtime_c/message_type_support_struct.h"
+#include "rosidl_typesupport_interface/macros.h"
+#include "rosidl_typesupport_introspection_cpp/visibility_control.h"
+
+#ifdef __cplusplus
+extern "C"
+{
+#endif
+
+// TODO(dirk-thomas) these visibility macros should be message package specific
+ROSIDL_TYPESUPPORT_INTROSPECTION_CPP_PUBLIC
+const rosidl_message_type_support_t *
+  ROSIDL_TYPESUPPORT_INTERFACE__MESSAGE_SYMBOL_NAME(rosidl_typesupport_introspection_cpp, ackermann_msgs, msg, AckermannDrive)();
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif  // ACKERMANN_MSGS__MSG__DETAIL__ACKERMANN_DRIVE__ROSIDL_TYPESUPPORT_INTROSPECTION_CPP_HPP_

@@ -1,0 +1,19 @@
+// generated from rosidl_generator_c/resource/idl__type_support.c.em
+// with input from arc_tvc_msgs:msg/Trajectory.idl
+// generated code does not contain a copyright notice
+
+#include <string.h>
+
+#include "arc_tvc_msgs/msg/detail/trajectory__type_support.h"
+#include "arc_tvc_msgs/msg/detail/trajectory__struct.h"
+#include "rosidl_typesupport_interface/macros.h"
+#include "arc_tvc_msgs/msg/detail/trajectory__functions.h"
+
+#ifdef __cplusplus
+extern "C"
+{
+#endif
+
+#ifdef __cplusplus
+}
+#endif

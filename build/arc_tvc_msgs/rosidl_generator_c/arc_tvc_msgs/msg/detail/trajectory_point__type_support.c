@@ -1,0 +1,19 @@
+// generated from rosidl_generator_c/resource/idl__type_support.c.em
+// with input from arc_tvc_msgs:msg/TrajectoryPoint.idl
+// generated code does not contain a copyright notice
+
+#include <string.h>
+
+#include "arc_tvc_msgs/msg/detail/trajectory_point__struct.h"
+#include "arc_tvc_msgs/msg/detail/trajectory_point__type_support.h"
+#include "rosidl_typesupport_interface/macros.h"
+#include "arc_tvc_msgs/msg/detail/trajectory_point__functions.h"
+
+#ifdef __cplusplus
+extern "C"
+{
+#endif
+
+#ifdef __cplusplus
+}
+#endif

@@ -1,0 +1,12 @@
+// generated from rosidl_generator_cpp/resource/idl.hpp.em
+// generated code does not contain a copyright notice
+
+#ifndef ARC_TVC_MSGS__MSG__STEERING_COMMAND_HPP_
+#define ARC_TVC_MSGS__MSG__STEERING_COMMAND_HPP_
+
+#include "arc_tvc_msgs/msg/detail/steering_command__struct.hpp"
+#include "arc_tvc_msgs/msg/detail/steering_command__builder.hpp"
+#include "arc_tvc_msgs/msg/detail/steering_command__traits.hpp"
+#include "arc_tvc_msgs/msg/detail/steering_command__type_support.hpp"
+
+#endif  // ARC_TVC_MSGS__MSG__STEERING_COMMAND_HPP_

@@ -1,0 +1,12 @@
+// generated from rosidl_generator_cpp/resource/idl.hpp.em
+// generated code does not contain a copyright notice
+
+#ifndef ARC_TVC_MSGS__MSG__TRAJECTORY_HPP_
+#define ARC_TVC_MSGS__MSG__TRAJECTORY_HPP_
+
+#include "arc_tvc_msgs/msg/detail/trajectory__struct.hpp"
+#include "arc_tvc_msgs/msg/detail/trajectory__builder.hpp"
+#include "arc_tvc_msgs/msg/detail/trajectory__traits.hpp"
+#include "arc_tvc_msgs/msg/detail/trajectory__type_support.hpp"
+
+#endif  // ARC_TVC_MSGS__MSG__TRAJECTORY_HPP_

@@ -1,0 +1,10 @@
+from arc_tvc_msgs.msg._camber_command import CamberCommand  # noqa: F401
+from arc_tvc_msgs.msg._mpc_status import MpcStatus  # noqa: F401
+from arc_tvc_msgs.msg._plant_truth import PlantTruth  # noqa: F401
+from arc_tvc_msgs.msg._steering_command import SteeringCommand  # noqa: F401
+from arc_tvc_msgs.msg._step_timing import StepTiming  # noqa: F401
+from arc_tvc_msgs.msg._trajectory import Trajectory  # noqa: F401
+from arc_tvc_msgs.msg._trajectory_point import TrajectoryPoint  # noqa: F401
+from arc_tvc_msgs.msg._vehicle_state import VehicleState  # noqa: F401
+from arc_tvc_msgs.msg._wheel_command import WheelCommand  # noqa: F401
+from arc_tvc_msgs.msg._yaw_moment_demand import YawMomentDemand  # noqa: F401

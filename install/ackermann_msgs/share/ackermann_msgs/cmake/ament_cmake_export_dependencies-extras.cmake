@@ -1,0 +1,1 @@
+/work/main/build/ackermann_msgs/ament_cmake_export_dependencies/ament_cmake_export_dependencies-extras.cmake

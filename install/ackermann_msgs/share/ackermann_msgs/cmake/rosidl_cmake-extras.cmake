@@ -1,0 +1,1 @@
+/work/main/build/ackermann_msgs/rosidl_cmake/rosidl_cmake-extras.cmake

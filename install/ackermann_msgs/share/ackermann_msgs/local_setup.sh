@@ -1,0 +1,1 @@
+/work/main/build/ackermann_msgs/ament_cmake_environment_hooks/local_setup.sh

@@ -1,0 +1,1 @@
+/work/main/build/arc_tvc_msgs/rosidl_typesupport_fastrtps_cpp/arc_tvc_msgs/msg/detail/vehicle_state__rosidl_typesupport_fastrtps_cpp.hpp

@@ -1,0 +1,1 @@
+/work/main/build/arc_tvc_ros/package.xml

@@ -1,0 +1,1 @@
+/work/main/build/tf2_msgs/ament_cmake_core/tf2_msgsConfig-version.cmake

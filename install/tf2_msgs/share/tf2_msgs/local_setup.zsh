@@ -1,0 +1,1 @@
+/work/main/build/tf2_msgs/ament_cmake_environment_hooks/local_setup.zsh
