@@ -12,11 +12,16 @@ the blocked moves, all in one compiled pass (:func:`predict`). docs/mpc.md.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
-NX = 4
-"""States of the prediction: [e_y, e_psi, beta, r] (as arc_tvc_mpc.core.model)."""
+from arc_tvc_mpc.core.model import NX
+
+try:
+    import numba
+    _jit = numba.njit(cache=True)
+except ImportError:        # a controller without numba runs the same code, ~100x slower
+    def _jit(f):
+        return f
 
 NG = 5
 """Columns of G: delta_f, gamma_r, delta_mz, kappa, drift."""
@@ -25,7 +30,7 @@ NG = 5
 V_M, V_IZ, V_A, V_B, V_CF, V_CR, V_CG = range(7)
 
 
-@numba.njit(cache=True)
+@_jit
 def _poly(x: float, c: np.ndarray) -> tuple[float, float]:
     """1 + c[0] x + c[1] x^2 + ... and its derivative in x."""
     val, der, p = 1.0, 0.0, 1.0
@@ -36,7 +41,7 @@ def _poly(x: float, c: np.ndarray) -> tuple[float, float]:
     return val, der
 
 
-@numba.njit(cache=True)
+@_jit
 def axle(alpha: float, mu: float, C: float, num: np.ndarray, den: np.ndarray,
          x_max: float) -> tuple[float, float]:
     """Eq. 9 axle force [N] and its tangent stiffness ``-dF/dalpha`` [N/rad] at one slip.
@@ -81,7 +86,7 @@ def axle_force(alpha: np.ndarray, mu: float, C: float, num: tuple[float, ...],
     return F, C_t
 
 
-@numba.njit(cache=True)
+@_jit
 def continuous(veh: np.ndarray, u: float, C_f: float, C_r: float, F0_f: float, F0_r: float,
                A: np.ndarray, G: np.ndarray) -> None:
     """Continuous A (4, 4) and G (4, 5) = [B (delta_f, gamma_r, delta_mz), E, drift], in place.
@@ -109,7 +114,7 @@ def continuous(veh: np.ndarray, u: float, C_f: float, C_r: float, F0_f: float, F
     G[3, 4] = (a * F0_f - b * F0_r) / Iz
 
 
-@numba.njit(cache=True)
+@_jit
 def _matmul(X: np.ndarray, Y: np.ndarray, out: np.ndarray) -> None:
     """Write X @ Y into out (the small matrices here, no allocation)."""
     for r in range(X.shape[0]):
@@ -120,7 +125,7 @@ def _matmul(X: np.ndarray, Y: np.ndarray, out: np.ndarray) -> None:
             out[r, c] = acc
 
 
-@numba.njit(cache=True)
+@_jit
 def zoh(A: np.ndarray, G: np.ndarray, Ts: float, Phi: np.ndarray, Gam: np.ndarray) -> None:
     """Zero-order hold in place: ``Phi = e^{A Ts}``, ``Gam = int_0^Ts e^{A t} dt G``.
 
@@ -162,7 +167,7 @@ def zoh(A: np.ndarray, G: np.ndarray, Ts: float, Phi: np.ndarray, Gam: np.ndarra
         Phi[:, :] = tmp
 
 
-@numba.njit(cache=True)
+@_jit
 def predict(xb: np.ndarray, ub: np.ndarray, x0: np.ndarray, u_prev: np.ndarray,
             kappa: np.ndarray, u: float, veh: np.ndarray, mu_f: float, mu_r: float,
             num_f: np.ndarray, den_f: np.ndarray, num_r: np.ndarray, den_r: np.ndarray,
@@ -271,7 +276,7 @@ def vehicle_vector(vehicle) -> np.ndarray:
 
 
 
-@numba.njit(cache=True)
+@_jit
 def whiten(S_u: np.ndarray, sqrt_q: np.ndarray, H_in: np.ndarray, G_amp: np.ndarray,
            UQ_sum: np.ndarray, c_x: np.ndarray, env_of: np.ndarray, env_step: np.ndarray,
            env_up: np.ndarray, env_lo: np.ndarray, Se_in: np.ndarray,
@@ -324,11 +329,22 @@ def whiten(S_u: np.ndarray, sqrt_q: np.ndarray, H_in: np.ndarray, G_amp: np.ndar
             for j in range(nz):
                 W[s * Np + i, j] = S_u[s, i, j] * w
                 WT[j, s * Np + i] = W[s * Np + i, j]
+    # A move acts from its block's first step on: the rows before are zero (block-lower
+    # triangular), so each product of two columns starts at the later column's first row.
+    first = np.full(nz, Np)
+    for j in range(nz):
+        for i in range(Np):
+            if W[i, j] != 0.0 or W[Np + i, j] != 0.0:
+                first[j] = i
+                break
     H2 = np.empty((nz, nz))
     for a in range(nz):
         for b in range(a + 1):
+            i0 = max(first[a], first[b])
             acc = 0.0
-            for r in range(2 * Np):
+            for r in range(i0, Np):
+                acc += WT[a, r] * WT[b, r]
+            for r in range(Np + i0, 2 * Np):
                 acc += WT[a, r] * WT[b, r]
             H2[a, b] = 2.0 * (acc + H_in[a, b])
     # Cholesky 2H = L L' (lower triangle of H2) and M = L^-T.
@@ -355,10 +371,11 @@ def whiten(S_u: np.ndarray, sqrt_q: np.ndarray, H_in: np.ndarray, G_amp: np.ndar
     for r in range(nz):
         for c in range(nz):
             A_z[r, c] = M[r, c]
-            acc = 0.0
-            for k in range(nz):
-                acc += G_amp[r, k] * M[k, c]
-            A_z[nz + r, c] = acc
+        for k in range(nz):              # G_amp is sparse, M upper triangular
+            g = G_amp[r, k]
+            if g != 0.0:
+                for c in range(k, nz):
+                    A_z[nz + r, c] += g * M[k, c]
     for e in range(env_of.size):
         j, i = env_of[e], env_step[e]
         for k in range(nz):

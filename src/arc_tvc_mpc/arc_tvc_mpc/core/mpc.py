@@ -639,8 +639,7 @@ class LinearMpc:
         nz = self._nz
         if self._ltv_mode:
             lin = self._ltv(u, xi, kappa, mu)
-            self._use(lin)
-            self._push_matrices()
+            self._use(lin)              # its A goes to the solver with the vectors below
             free = lin.free
         else:
             lin = self._lin
@@ -650,9 +649,10 @@ class LinearMpc:
             free = (lin.S_x @ xi).reshape(NX, Np)
             self._kappa_pad[:Np] = kappa
             free += lin.h @ self._kappa_pad[self._toeplitz]
-        # q = 2 M' W' (sqrt_q free) + G_u u_prev: of the free e_y, e_psi and of u_prev.
-        self._q[:nz] = (2.0 * lin.M.T @ (lin.W.T @ (self._sqrt_q * free[:2].ravel()))
-                        + lin.G_u @ self._u_prev)
+        # q = 2 M' W' (sqrt_q free) + G_u u_prev: of the free e_y, e_psi and of u_prev (einsum:
+        # W is above OpenBLAS's threading threshold at Np = 150, see below).
+        wf = np.einsum('rz,r->z', lin.W, self._sqrt_q * free[:2].ravel())
+        self._q[:nz] = 2.0 * lin.M.T @ wf + lin.G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, mu, u)
         alpha_max = p.slip_max_per_mu * mu
         bounds = (alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min), bmax)
@@ -675,7 +675,8 @@ class LinearMpc:
         # A held channel does not move, so its amplitude rows are void (it may sit anywhere).
         self._l[nz:2 * nz][self._frozen_z] = -_INF
         self._u[nz:2 * nz][self._frozen_z] = _INF
-        self._solver.update(q=self._q, lb=self._l, ub=self._u)
+        self._solver.update(q=self._q, lb=self._l, ub=self._u,
+                            A=self._A_dense if self._ltv_mode else None)
         # The first solve after reset has no plan to fall back on: the cold-start budget.
         res: QpSolution = self._solver.solve(cold=self._cold)
         self._cold = False
@@ -692,7 +693,7 @@ class LinearMpc:
             z = lin.M @ v[:nz]
             z[self._frozen_z] = 0.0        # exactly: the solvers meet z = 0 to their tolerance
             slack = max(float(v[-1]), 0.0)
-            du = (self._T @ z).reshape(Np, self.nu) * self._du_max
+            du = np.einsum('kz,z->k', self._T, z).reshape(Np, self.nu) * self._du_max
             plan = self._u_prev + np.cumsum(du, axis=0)
             # einsum, not matmul: a (400, 27) BLAS gemv is above OpenBLAS's threading threshold,
             # and waking its threads costs milliseconds on a loaded machine (docs/mpc.md).
