@@ -142,10 +142,11 @@ def test_solver_agrees_with_clarabel_on_the_same_qp(params, vehicle, solver):
                                params.mz_rate_max])[ch] * params.Ts
             first = np.array([res.delta_f, res.gamma_r, res.delta_mz])[ch] / du_max
             # The QP is flat along the redundant actuator mixes. OSQP stops at eps 1e-3 on the
-            # residuals: the first normalized move agrees to 5 % of a rate step. DAQP solves
+            # residuals: the first normalized move agrees to 10 % of a rate step (q_ey 10 makes
+            # the mixes' weights small next to tracking; 5 % at q_ey 3). DAQP solves
             # its active set exactly; Clarabel's own gap tolerance (1e-8) leaves ~1e-4 there
             # and ~1e-6 rad on a slack.
-            atol = {'osqp': (5e-2, 1e-3), 'daqp': (1e-3, 1e-5)}[solver]
+            atol = {'osqp': (1e-1, 1e-3), 'daqp': (1e-3, 1e-5)}[solver]
             np.testing.assert_allclose(first, np.clip(z_ref[:len(ch)], -1, 1), atol=atol[0])
             np.testing.assert_allclose(res.slack, max(v[-1], 0.0), atol=atol[1])
 
