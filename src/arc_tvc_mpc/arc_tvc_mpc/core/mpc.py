@@ -438,7 +438,10 @@ class LinearMpc:
             ub[:, self._ch_idx] = u_prev
         else:
             pred, plan = self._traj
-            xb = np.vstack([x0, pred[1:]])
+            # C order, always: a new array layout would compile predict() again, mid-run.
+            xb = np.empty((Np, NX))
+            xb[0] = x0
+            xb[1:] = pred[1:]
             ub[:-1, self._ch_idx] = plan[1:]
             ub[-1, self._ch_idx] = plan[-1]
         num_f, den_f, num_r, den_r = self._tire
