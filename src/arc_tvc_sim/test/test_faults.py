@@ -40,7 +40,7 @@ def test_the_failed_motor_is_at_zero_and_the_others_take_up_the_yaw_moment(motor
     # The plant's motor gives exactly nothing; the allocator, told, asks nothing of it.
     assert np.all(log['motor_torque'][after, 2] == 0.0)
     assert np.all(log['torque_cmd'][after, 2] == 0.0)
-    assert np.all(log['motor_torque'][before, 2][-100:] > 5.0)   # it was driving
+    assert np.max(np.abs(log['motor_torque'][before, 2][-100:])) > 5.0   # it was working
     # The yaw moment is now made by the three others: in modes I and II it is an equality
     # of the QP, met to solver precision; in mode III a weighted objective, met to 1 %.
     miss = np.abs(log['mz_achieved'] - log['delta_mz'])

@@ -3,7 +3,7 @@
 Ts: 0.02                # s, control period
 Np: 150                 # steps, prediction horizon (3.0 s; docs/tuning.md)
 blocks: [1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30]   # steps per move block (Delta u constant); Nc = 120
-q_ey: 10.0              # 1/m^2, lateral error (docs/tuning.md)
+q_ey: 3.0               # 1/m^2, lateral error (docs/tuning.md)
 q_epsi: 3.0             # 1/rad^2, heading error
 r_du: [1.0, 0.3, 1.0]        # on (Delta u / (rate_max Ts))^2 per step
 r_u: [0.0, 0.01, 0.01]       # on (u / u_max)^2 per step (docs/tuning.md)
@@ -12,7 +12,7 @@ slack_l2: 1.0e+5        # quadratic weight of each envelope slack [1/rad^2]
 beta_bound: eq27        # eq27: atan(0.02 mu g); eq26: atan(0.025 mu g / vx^2) (near zero)
 beta_stride: 8          # bound predicted beta at every 8th step (k+8, k+16, ..., k+Np)
 slip_max_per_mu: 0.15   # rad per unit mu: soft |alpha_f|, |alpha_r| bound (docs/tuning.md)
-yaw_rate_margin: 1.15   # soft |r| <= yaw_rate_margin * mu g / u
+yaw_rate_margin: 1.3    # soft |r| <= yaw_rate_margin * mu g / u
 envelope_stride: 8      # slip and yaw-rate rows at every 8th predicted step
 envelope_start: 20      # first step of the slip and yaw-rate rows (k+20, k+28, ..., 0.4 s on)
 mz_rate_max: 40000.0    # N*m/s, corrective yaw moment rate
