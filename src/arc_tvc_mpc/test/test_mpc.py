@@ -24,6 +24,16 @@ from arc_tvc_tools.oracles import augment, prediction_matrices
 SOLVERS = ('osqp', 'daqp')
 
 
+@pytest.fixture(scope='module')
+def params(params):
+    """The shipped parameters with the speed-scheduled LTI prediction (eqs. 14-21).
+
+    The tests here check that prediction against independent condensing; the QP around it is
+    the same for the LTV prediction (test_ltv.py).
+    """
+    return dataclasses.replace(params, prediction='linear')
+
+
 def meas(x: float, y: float, psi: float, vx: float, vy: float, r: float,
          mu: float = 1.0) -> Measurement:
     """A measurement of the pose and velocities the MPC reads (the rest at rest)."""
@@ -132,9 +142,11 @@ def test_solver_agrees_with_clarabel_on_the_same_qp(params, vehicle, solver):
                                params.mz_rate_max])[ch] * params.Ts
             first = np.array([res.delta_f, res.gamma_r, res.delta_mz])[ch] / du_max
             # The QP is flat along the redundant actuator mixes. OSQP stops at eps 1e-3 on the
-            # residuals: the first normalized move agrees to 5 % of a rate step. DAQP solves
-            # its active set exactly; Clarabel's own gap tolerance (1e-8) leaves ~1e-4 there.
-            atol = {'osqp': (5e-2, 1e-3), 'daqp': (1e-3, 1e-6)}[solver]
+            # residuals: the first normalized move agrees to 10 % of a rate step (q_ey 10 makes
+            # the mixes' weights small next to tracking; 5 % at q_ey 3). DAQP solves
+            # its active set exactly; Clarabel's own gap tolerance (1e-8) leaves ~1e-4 there
+            # and ~1e-6 rad on a slack.
+            atol = {'osqp': (1e-1, 1e-3), 'daqp': (1e-3, 1e-5)}[solver]
             np.testing.assert_allclose(first, np.clip(z_ref[:len(ch)], -1, 1), atol=atol[0])
             np.testing.assert_allclose(res.slack, max(v[-1], 0.0), atol=atol[1])
 
@@ -238,6 +250,9 @@ def envelope(mpc, res, u):
 def test_slip_and_yaw_rate_envelopes_bound_the_plan_they_would_otherwise_exceed(params,
                                                                                vehicle):
     u, mu = 28.0, 0.5
+    # Bounds from k+12 on a 2 s horizon: the step's excess shows inside the window.
+    params = dataclasses.replace(params, slip_max_per_mu=0.085, yaw_rate_margin=1.0, Np=100,
+                                 blocks=(1, 1, 2, 3, 5, 8, 10, 15, 20), envelope_start=12)
     loose = dataclasses.replace(params, slip_max_per_mu=100.0, yaw_rate_margin=100.0)
     state = meas(x=0.0, y=3.0, psi=0.0, vx=u, vy=0.0, r=0.0, mu=mu)
     bounds = (params.slip_max_per_mu * mu,) * 2 + (mu * G / u,)
@@ -334,7 +349,7 @@ def test_speed_schedule_switches_to_the_nearest_grid_model_equal_to_a_fresh_one(
         assert mpc._lin.u == pytest.approx(u_lin, abs=1e-9)
     fresh = LinearMpc(params, vehicle, 'afs_tvc_ac', straight(30.0 + 3 * h))
     np.testing.assert_allclose(mpc._A_dense, fresh._A_dense, rtol=1e-9, atol=1e-12)
-    np.testing.assert_allclose(mpc._lin.G_y, fresh._lin.G_y, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(mpc._lin.W, fresh._lin.W, rtol=1e-9, atol=1e-12)
     assert mpc.schedule_misses == 0
 
 
@@ -465,7 +480,7 @@ def test_mz_bound_is_the_motor_envelope_or_the_friction_the_tires_have_left(vehi
 @pytest.mark.parametrize('solver', SOLVERS)
 def test_yaw_moment_stays_within_what_motors_and_tires_can_deliver(params, vehicle, solver):
     u, mu = 140.0 / 3.6, 0.85
-    p = with_solver(params, solver)
+    p = dataclasses.replace(with_solver(params, solver), mz_limit='envelope')
     du_max = p.mz_rate_max * p.Ts
 
     def run(mpc, r, steps, x0=0.0):

@@ -9,25 +9,7 @@ from typing import Literal
 
 from arc_tvc_core.config import load, require
 from arc_tvc_core.qp import DaqpSettings, OsqpSettings
-
-
-@dataclass(frozen=True)
-class TireSlopeFit:
-    """Coefficients of the secant-slope correction k of eq. 9 per axle.
-
-    ``k(x) = (1 + num . [x, x^2, ...]) / (1 + den . [x, x^2, ...])`` with x = |alpha| / mu;
-    written by ``scripts/fit_tire_slope --write``.
-    """
-
-    front_num: tuple[float, ...] = ()   # front axle: numerator coefficients of x, x^2, ...
-    front_den: tuple[float, ...] = ()   # front axle: denominator coefficients of x, x^2, ...
-    rear_num: tuple[float, ...] = ()    # rear axle: numerator coefficients
-    rear_den: tuple[float, ...] = ()    # rear axle: denominator coefficients
-    x_max: float = 0.25       # rad, upper end of the fitted range of |alpha| / mu
-    source: str = ''          # command that produced the coefficients
-
-    def validate(self) -> None:
-        require(self.x_max > 0.0, 'x_max', 'must be positive')
+from arc_tvc_core.vehicle import TireSlopeFit
 
 
 @dataclass(frozen=True)

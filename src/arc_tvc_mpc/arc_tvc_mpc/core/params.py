@@ -12,6 +12,7 @@ from typing import Literal
 
 from arc_tvc_core.config import load, require
 from arc_tvc_core.qp import DaqpSettings, OsqpSettings
+from arc_tvc_core.vehicle import TireSlopeFit
 
 
 @dataclass(frozen=True)
@@ -43,30 +44,34 @@ class MpcParams:
     """
 
     Ts: float = 0.02
-    Np: int = 100
-    blocks: tuple[int, ...] = (1, 1, 2, 3, 5, 8, 10, 15, 20)
+    Np: int = 150
+    blocks: tuple[int, ...] = (1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30)
     q_ey: float = 3.0
     q_epsi: float = 3.0
-    r_du: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    r_du: tuple[float, float, float] = (1.0, 0.3, 1.0)
     r_u: tuple[float, float, float] = (0.0, 0.01, 0.01)
     slack_l1: float = 10.0
     slack_l2: float = 1.0e5
     beta_bound: Literal['eq27', 'eq26'] = 'eq27'
     beta_stride: int = 8
-    slip_max_per_mu: float = 0.085
-    yaw_rate_margin: float = 1.0
+    slip_max_per_mu: float = 0.15
+    yaw_rate_margin: float = 1.3
     envelope_stride: int = 8
-    envelope_start: int = 12
+    envelope_start: int = 20
     mz_rate_max: float = 40000.0
-    mz_limit: Literal['envelope', 'constant'] = 'envelope'
+    mz_limit: Literal['envelope', 'constant'] = 'constant'
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
     schedule_margin: float = 5.0
     project_window: float = 30.0
     solver: Literal['osqp', 'daqp'] = 'daqp'
+    prediction: Literal['linear', 'ltv'] = 'ltv'
+    front_capacity: float = 0.894
+    ltv_stride: int = 4
     osqp: OsqpSettings = field(default_factory=OsqpSettings)
     daqp: DaqpSettings = field(default_factory=DaqpSettings)
     speed: SpeedParams = field(default_factory=SpeedParams)
+    tire_slope: TireSlopeFit = field(default_factory=TireSlopeFit)
 
     @property
     def Nc(self) -> int:
@@ -97,6 +102,8 @@ class MpcParams:
                 'must be positive (the spacing of the speed schedule)')
         require(self.schedule_margin >= 0.0, 'schedule_margin', 'must not be negative')
         require(self.project_window > 0.0, 'project_window', 'must be positive')
+        require(self.front_capacity > 0.0, 'front_capacity', 'must be positive')
+        require(self.ltv_stride >= 1, 'ltv_stride', 'must be >= 1')
 
 
 def default_mpc_file() -> Path:

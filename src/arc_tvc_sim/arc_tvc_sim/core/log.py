@@ -54,9 +54,9 @@ def truncate(log: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
     return {k: v[:n] for k, v in log.items()}
 
 
-_MEASURED = ('t', 'x', 'y', 'psi', 'vx', 'vy', 'r', 'ax', 'ay', 'delta_f', 'gamma_r',
+MEASURED_COLUMNS = ('t', 'x', 'y', 'psi', 'vx', 'vy', 'r', 'ax', 'ay', 'delta_f', 'gamma_r',
              'mu_estimate')
-_TRUTH = ('fx', 'fy', 'mz', 'fz', 'alpha', 'kappa', 'camber', 'roll')
+TRUTH_COLUMNS = ('fx', 'fy', 'mz', 'fz', 'alpha', 'kappa', 'camber', 'roll')
 
 
 def record_row(log: dict[str, np.ndarray], k: int, m, truth, upper, lower,
@@ -83,7 +83,7 @@ def record_row(log: dict[str, np.ndarray], k: int, m, truth, upper, lower,
     mpc_ran : bool
         Whether the MPC stepped at this tick (``mpc_time`` is NaN on the others).
     """
-    for name in _MEASURED:
+    for name in MEASURED_COLUMNS:
         log[name][k] = getattr(m, name)
     log['beta'][k] = m.beta
     log['omega'][k] = m.omega
@@ -106,6 +106,6 @@ def record_row(log: dict[str, np.ndarray], k: int, m, truth, upper, lower,
     log['alloc_fallback'][k] = lower.fallback
     log['equality_relaxed'][k] = lower.equality_relaxed
     log['alloc_time'][k] = lower.solve_time
-    for name in _TRUTH:
+    for name in TRUTH_COLUMNS:
         log[name][k] = getattr(truth, name)
     log['motor_torque'][k] = truth.torque
