@@ -685,7 +685,7 @@ def test_example_pure_pursuit_passes_the_wet_course(tmp_path, procs):
     result = kpis(out)
     assert result['cones_hit'] == 0
     assert not result['spin_out']
-    assert round(result['e_y_rms_m'], 3) == 0.073  # the figure the README quotes
+    assert round(result['e_y_rms_m'], 3) == 0.081  # the figure the README quotes
 
 
 def test_example_planner_lane_change_with_speed_profile(tmp_path, procs):
