@@ -83,13 +83,7 @@ def record_row(log: dict[str, np.ndarray], k: int, m, truth, upper, lower,
     mpc_ran : bool
         Whether the MPC stepped at this tick (``mpc_time`` is NaN on the others).
     """
-    for name in MEASURED_COLUMNS:
-        log[name][k] = getattr(m, name)
-    log['beta'][k] = m.beta
-    log['omega'][k] = m.omega
-    log['delta_f_cmd'][k] = truth.delta_cmd
-    log['gamma_r_cmd'][k] = truth.gamma_cmd
-    log['torque_cmd'][k] = truth.torque_cmd
+    record_plant(log, k, m, truth)
     log['delta_mz'][k] = upper.delta_mz
     log['fx_demand'][k] = upper.fx_demand
     log['e_y_mpc'][k] = upper.e_y
@@ -106,6 +100,21 @@ def record_row(log: dict[str, np.ndarray], k: int, m, truth, upper, lower,
     log['alloc_fallback'][k] = lower.fallback
     log['equality_relaxed'][k] = lower.equality_relaxed
     log['alloc_time'][k] = lower.solve_time
+
+
+def record_plant(log: dict[str, np.ndarray], k: int, m, truth) -> None:
+    """Write the plant's columns of row ``k``.
+
+    The measurement, the truth and the commands it applies over the tick (the parameters of
+    :func:`record_row`); the controllers' columns are left as they are.
+    """
+    for name in MEASURED_COLUMNS:
+        log[name][k] = getattr(m, name)
+    log['beta'][k] = m.beta
+    log['omega'][k] = m.omega
+    log['delta_f_cmd'][k] = truth.delta_cmd
+    log['gamma_r_cmd'][k] = truth.gamma_cmd
+    log['torque_cmd'][k] = truth.torque_cmd
     for name in TRUTH_COLUMNS:
         log[name][k] = getattr(truth, name)
     log['motor_torque'][k] = truth.torque

@@ -64,7 +64,7 @@ from arc_tvc_plant.core.kernels import N_ENV
 from arc_tvc_plant.core.params import pack_plant
 from arc_tvc_sim.core.harness import Stack, build_stack, run_closed_loop
 from arc_tvc_sim.core.kpis import compute_kpis, path_errors, rms
-from arc_tvc_sim.core.log import MEASURED_COLUMNS, TRUTH_COLUMNS, empty_log
+from arc_tvc_sim.core.log import empty_log, record_plant
 from arc_tvc_sim.core.rollout import N_DRIVE, simulate, simulate_perturbed
 from arc_tvc_sim.core.scenario import Scenario
 
@@ -529,17 +529,7 @@ def replay(stack: Stack, U: np.ndarray) -> dict[str, np.ndarray]:
     log = empty_log(n)
     for k in range(n):
         m = plant.measure(scenario.controller_mu)
-        truth = plant.truth(U[k])
-        for name in MEASURED_COLUMNS:
-            log[name][k] = getattr(m, name)
-        log['beta'][k] = m.beta
-        log['omega'][k] = m.omega
-        for name in TRUTH_COLUMNS:
-            log[name][k] = getattr(truth, name)
-        log['motor_torque'][k] = truth.torque
-        log['delta_f_cmd'][k] = truth.delta_cmd
-        log['gamma_r_cmd'][k] = truth.gamma_cmd
-        log['torque_cmd'][k] = truth.torque_cmd
+        record_plant(log, k, m, plant.truth(U[k]))
         for _ in range(scenario.rates.steps_per_tick):
             plant.step(U[k])
     log['mode'][:] = 0.0
