@@ -85,6 +85,13 @@ class SilRun:
         return next(p.pid for p in run_processes(self.out)
                     if MODULES[node] in p.info['cmdline'])
 
+    def stop_for(self, node: str, seconds: float) -> None:
+        """SIGSTOP one node of this run for ``seconds``, then SIGCONT it (a hang)."""
+        pid = self.pid(node)
+        os.kill(pid, signal.SIGSTOP)
+        time.sleep(seconds)
+        os.kill(pid, signal.SIGCONT)
+
     def finish(self, timeout: float = 60.0) -> tuple[int, str]:
         """Exit code and stderr of run_sil."""
         self.proc.wait(timeout=timeout)
@@ -294,10 +301,7 @@ def test_a_recorder_hung_for_2_s_loses_nothing_the_writers_keep_it(tmp_path):
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
     run.wait_for(' 20.0 % of')
-    pid = run.pid('arc_tvc_recorder')
-    os.kill(pid, signal.SIGSTOP)
-    time.sleep(2.0)
-    os.kill(pid, signal.SIGCONT)
+    run.stop_for('arc_tvc_recorder', 2.0)
     code, err = run.finish()
     assert code == 0, err
     status = json.loads((out / 'status.json').read_text())
@@ -316,10 +320,7 @@ def test_a_recorder_hung_longer_than_the_writers_history_fails_the_run_naming_th
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 16.0)), '--mode', 'realtime')
     run.wait_for(' 10.0 % of')
-    pid = run.pid('arc_tvc_recorder')
-    os.kill(pid, signal.SIGSTOP)
-    time.sleep(12.0)
-    os.kill(pid, signal.SIGCONT)
+    run.stop_for('arc_tvc_recorder', 12.0)
     code, err = run.finish()
     kpis = assert_failed_run(out, code, err, 'data gap over 0.1 s in the recorded ')
     gaps = kpis['data_gaps']
@@ -346,10 +347,7 @@ def test_after_a_2_s_stall_the_mpc_skips_its_backlog_and_no_old_command_reaches_
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
     run.wait_for(' 30.0 % of')
-    pid = run.pid('arc_tvc_mpc')
-    os.kill(pid, signal.SIGSTOP)
-    time.sleep(2.0)
-    os.kill(pid, signal.SIGCONT)
+    run.stop_for('arc_tvc_mpc', 2.0)
     code, err = run.finish()
     newest, ages = 0, []
     for topic, _, msg in read_messages(out / 'bag', ['/vehicle/state', '/control/steering']):
