@@ -41,7 +41,7 @@ OUTPUT = Path('docs') / 'parameters.md'
 
 MISSING = dataclasses.MISSING
 
-NODES = (('arc_tvc_plant', 'arc_tvc_plant.node', 'PlantNodeParams'),
+NODES = (('arc_tvc_plant', 'arc_tvc_plant.node_params', 'PlantNodeParams'),
          ('arc_tvc_mpc', 'arc_tvc_mpc.node', 'MpcNodeParams'),
          ('arc_tvc_allocator', 'arc_tvc_allocator.node', 'AllocatorNodeParams'),
          ('arc_tvc_recorder', 'arc_tvc_sim.recorder', 'RecorderParams'),
