@@ -42,8 +42,8 @@ OUTPUT = Path('docs') / 'parameters.md'
 MISSING = dataclasses.MISSING
 
 NODES = (('arc_tvc_plant', 'arc_tvc_plant.node_params', 'PlantNodeParams'),
-         ('arc_tvc_mpc', 'arc_tvc_mpc.node', 'MpcNodeParams'),
-         ('arc_tvc_allocator', 'arc_tvc_allocator.node', 'AllocatorNodeParams'),
+         ('arc_tvc_mpc', 'arc_tvc_mpc.node_params', 'MpcNodeParams'),
+         ('arc_tvc_allocator', 'arc_tvc_allocator.node_params', 'AllocatorNodeParams'),
          ('arc_tvc_recorder', 'arc_tvc_sim.recorder', 'RecorderParams'),
          ('arc_tvc_replay', 'arc_tvc_sim.replay', 'ReplayParams'),
          ('arc_tvc_live', 'arc_tvc_sim.live', 'LiveParams'))

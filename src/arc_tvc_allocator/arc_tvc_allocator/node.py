@@ -8,10 +8,9 @@ schedule is ``arc_tvc_core.schedule``'s; this file converts messages.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from arc_tvc_allocator.core.allocator import Allocator
 from arc_tvc_allocator.core.params import load_allocator_params
+from arc_tvc_allocator.node_params import AllocatorNodeParams
 from arc_tvc_core.faults import FaultManager
 from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.schedule import Schedule
@@ -22,17 +21,8 @@ from arc_tvc_ros import convert, topics
 from arc_tvc_ros.inputs import Input, StateInput
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.monitor import wall
-from arc_tvc_ros.params import LoopParams, parse_faults
-from arc_tvc_ros.params import describe as d
+from arc_tvc_ros.params import parse_faults
 from arc_tvc_ros.runtime import run_node
-
-
-@dataclass(frozen=True)
-class AllocatorNodeParams(LoopParams):
-    """ROS parameters of the allocator node (graph.py writes them from the scenario file)."""
-
-    allocator_file: str = d('allocator.yaml (empty: the shipped one)', '')
-    torque_vectoring: bool = d('false for configurations without TVC: equal-split drive', True)
 
 
 class AllocatorNode(GraphNode):

@@ -12,22 +12,19 @@ from __future__ import annotations
 
 import dataclasses
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import dataclass
 
 from nav_msgs.msg import Path
 from rclpy.clock import Clock, ClockType
 
-from arc_tvc_core.config import require
-from arc_tvc_core.configs import CONFIGS, DELTA_F, DELTA_MZ, GAMMA_R
+from arc_tvc_core.configs import DELTA_F, DELTA_MZ, GAMMA_R
 from arc_tvc_core.faults import FaultManager
 from arc_tvc_core.path import ReferencePath, dlc_path, read_path_csv
 from arc_tvc_core.schedule import CAMBER, STEERING, YAW_MOMENT, Schedule
-from arc_tvc_core.validate import (
-    Reason,
-)
+from arc_tvc_core.validate import Reason
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_mpc.core.mpc import LinearMpc, PreparedPath
 from arc_tvc_mpc.core.params import load_mpc_params
+from arc_tvc_mpc.node_params import OUTPUTS, MpcNodeParams
 from arc_tvc_msgs.msg import (
     CamberCommand,
     MpcStatus,
@@ -41,36 +38,12 @@ from arc_tvc_ros.gate import QosMismatches
 from arc_tvc_ros.inputs import StateInput
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.monitor import wall
-from arc_tvc_ros.params import LoopParams, parse_faults
-from arc_tvc_ros.params import describe as d
+from arc_tvc_ros.params import parse_faults
 from arc_tvc_ros.qos import path_qos, reliable
 from arc_tvc_ros.runtime import run_node
 
-OUTPUTS = (STEERING, CAMBER, YAW_MOMENT)
-"""The MPC's command channels, and the input channel each one carries."""
 _CHANNEL = {STEERING: DELTA_F, CAMBER: GAMMA_R, YAW_MOMENT: DELTA_MZ}
-
-
-@dataclass(frozen=True)
-class MpcNodeParams(LoopParams):
-    """ROS parameters of the MPC node (graph.py writes them from the scenario file)."""
-
-    config: str = d('actuator configuration: afs, afs_ac, afs_tvc or afs_tvc_ac', 'afs_tvc_ac')
-    speed: float = d('reference speed [m/s] of a path without one (dlc, a nav_msgs/Path)',
-                     140.0 / 3.6)
-    path: str = d('reference: "dlc", "topic" (planning/trajectory or planning/path from a '
-                  'planner) or a CSV file x,y[,v]', 'dlc')
-    outputs: tuple[str, ...] = d('channels it publishes (steering, camber, yaw_moment); '
-                                 'the others are left to outside nodes', OUTPUTS)
-    mpc_file: str = d('mpc.yaml (empty: the shipped one)', '')
-
-    def validate(self) -> None:
-        super().validate()
-        require(self.config in CONFIGS, 'config', f'expected one of {list(CONFIGS)}')
-        require(self.speed > 0.0, 'speed', 'must be positive')
-        unknown = sorted(set(self.outputs) - set(OUTPUTS))
-        require(not unknown, 'outputs', f'unknown channel {unknown[:1]} (known: '
-                f'{", ".join(OUTPUTS)})')
+"""The input of the MPC each of its command channels carries."""
 
 
 class MpcNode(GraphNode):

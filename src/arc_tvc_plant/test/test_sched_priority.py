@@ -2,9 +2,9 @@
 
 import pytest
 
-from arc_tvc_allocator.node import AllocatorNodeParams
+from arc_tvc_allocator.node_params import AllocatorNodeParams
 from arc_tvc_core.config import ConfigError, from_mapping
-from arc_tvc_mpc.node import MpcNodeParams
+from arc_tvc_mpc.node_params import MpcNodeParams
 from arc_tvc_plant.node_params import PlantNodeParams
 
 PARAMS = [PlantNodeParams, MpcNodeParams, AllocatorNodeParams]
