@@ -15,6 +15,7 @@ import fcntl
 import json
 import os
 import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -291,6 +292,52 @@ def test_outside_publisher_replaces_a_channel(tmp_path, procs, channel):
             wheel_torque(ns(m.header.stamp) * 1e-9) for m in truth]
         # README: with the wheel command left to you, no allocator runs.
         assert not (out / 'logs' / 'arc_tvc_allocator.log').exists()
+
+
+def recorder_pid(out: Path) -> int:
+    """The pid of the run's recorder (each node of a run reads ``out/params.yaml``)."""
+    params = str(out / 'params.yaml')
+    for proc in Path('/proc').glob('[0-9]*'):
+        try:
+            args = (proc / 'cmdline').read_bytes().split(b'\0')
+        except OSError:     # gone meanwhile
+            continue
+        if params.encode() in args and b'arc_tvc_sim.recorder' in args:
+            return int(proc.name)
+    pytest.fail(f'no recorder process of {params}')
+
+
+def test_a_stalled_recorder_loses_nothing_a_keep_last_10_publisher_sent(tmp_path, procs):
+    """docs/interfaces.md: in lockstep the plant runs at most 8 ticks ahead of the recorder.
+
+    The outside wheel command keeps the ROS default history of 10. The recorder is stopped
+    (SIGSTOP) for 2 s mid-run, longer than the whole run takes otherwise: the run waits for it,
+    and the bag still holds every command sent.
+    """
+    out, n = tmp_path / 'run', 1000
+    sil = run_sil(procs, out, '--scenario', str(scenario(tmp_path, duration=n / 100)),
+                  '--external', 'wheel_command')
+    procs.node('outside', 'command', 'wheel_command')
+    deadline = time.monotonic() + 120.0
+    while len(records(tmp_path / 'outside.jsonl')) < 50:
+        assert time.monotonic() < deadline and sil.poll() is None, output(sil)
+        time.sleep(0.01)
+    pid = recorder_pid(out)
+    os.kill(pid, signal.SIGSTOP)
+    try:
+        time.sleep(1.0)
+        # The plant stopped within 8 ticks of what the recorder had written.
+        held = len(records(tmp_path / 'outside.jsonl'))
+        time.sleep(1.0)
+        assert len(records(tmp_path / 'outside.jsonl')) == held
+        assert held < n, 'the run did not wait for the stopped recorder'
+    finally:
+        os.kill(pid, signal.SIGCONT)
+    assert_completed(sil, out)
+    bag = read_bag(out / 'bag', 'control/wheel_command')
+    assert [ns(m.header.stamp) for m in bag['control/wheel_command']] == [
+        k * TICK_NS for k in range(n)]
+    assert len(records(tmp_path / 'outside.jsonl')) == n
 
 
 # 2. Commands on the simulation clock are applied; on wall time they are refused.

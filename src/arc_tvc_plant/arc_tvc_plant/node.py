@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 from ackermann_msgs.msg import AckermannDriveStamped
+from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -43,7 +44,8 @@ class PlantNode(GraphNode):
             warm.truth()
         self.loop = PlantLoop(plant_of(p), p.rates(), FallbackPolicy(p.stale_periods,
                                                                      p.fallback_hold),
-                              p.duration, p.lockstep, p.timeout, p.republish)
+                              p.duration, p.lockstep, p.timeout, p.republish,
+                              p.record_lead if p.lockstep else 0)
         self.inputs = self.loop.inputs
         self.done = False
         self.failure = ''
@@ -92,6 +94,8 @@ class PlantNode(GraphNode):
                        self._on_command(t, c, msg, f, r),
                        deadline(self.inputs.periods[channel]),
                        required=topic in (topics.CAMBER, topics.WHEEL_COMMAND))
+        if self.loop.record_lead:
+            self.input(Time, topics.RECORDED, self._on_recorded, latched=True)
 
     start_condition_text = 'a publisher on control/steering or control/ackermann'
 
@@ -171,8 +175,12 @@ class PlantNode(GraphNode):
     # -- lockstep ----------------------------------------------------------------------------
 
     def _begin_tick(self) -> None:
-        self._publish_state()
-        self.loop.published(wall())
+        if self.loop.begin(wall()):
+            self._publish_state()
+
+    def _on_recorded(self, msg: Time) -> None:
+        if self.active and not self.done and self.loop.recorded(convert.time_ns(msg)):
+            self._publish_state()
 
     def _try_advance(self) -> None:
         u = None if self.done else self.loop.ready_input()
@@ -189,9 +197,14 @@ class PlantNode(GraphNode):
         if self.done:
             return
         wait = self.loop.check_wait(wall())
-        if wait is Wait.TIME_OUT:
-            self._finish(f'lockstep tick {self.loop.k} (t = {self._now_ns() * 1e-9:.3f} s): no '
-                         f'{self._silent(self.loop.missing())} within {self.p.timeout:g} s')
+        tick = f'lockstep tick {self.loop.k} (t = {self._now_ns() * 1e-9:.3f} s)'
+        if wait is Wait.TIME_OUT and not self.loop.state_out:
+            self._finish(f'{tick}: the recorder ({topics.RECORDED}) did not record the wheel '
+                         f'command of tick {self.loop.k - self.loop.record_lead} within '
+                         f'{self.p.timeout:g} s (record_lead {self.loop.record_lead})')
+        elif wait is Wait.TIME_OUT:
+            self._finish(f'{tick}: no {self._silent(self.loop.missing())} within '
+                         f'{self.p.timeout:g} s')
         elif wait is Wait.REPUBLISH:
             self._publish_state()
 

@@ -38,6 +38,11 @@ class PlantNodeParams(LoopParams):
     republish: float = d("lockstep: while waiting for a tick's commands, publish its state "
                          'again after this long [s, wall] (a node that joined late gets it; '
                          '0: never)', 1.0)
+    record_lead: int = d('lockstep: publish the state of tick k only once the recorder has '
+                         'recorded the wheel command of tick k - record_lead (recorder/'
+                         'progress), so an outside publisher with a short history loses '
+                         'nothing to the bag (graph runs with a recorder: 8; 0: no flow '
+                         'control)', 0)
     exit_when_done: bool = d('exit at the end of the run (else spin until stopped)', True)
     fallback_hold: float = d('realtime: stale steer is held this long [s], then zeroed', 0.5)
     environment: str = d('road grade, bank and wind: YAML of the environment: mapping of a '
@@ -57,6 +62,7 @@ class PlantNodeParams(LoopParams):
                 f'must be in [0, {DURATION_MAX_S:g}] s (0: endless)')
         require(self.timeout > 0.0, 'timeout', 'must be positive')
         require(self.republish >= 0.0, 'republish', 'must not be negative')
+        require(self.record_lead >= 0, 'record_lead', 'must not be negative')
         require(self.fallback_hold >= 0.0, 'fallback_hold', 'must not be negative')
 
     def road(self) -> RoadFriction | None:

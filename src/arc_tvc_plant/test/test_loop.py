@@ -66,19 +66,19 @@ def test_a_lockstep_run_ends_after_its_ticks_and_takes_no_input_after():
 
 def test_a_waiting_tick_republishes_its_state_then_times_out():
     lp = loop(timeout=3.0, republish=1.0)
-    lp.published(100.0)
+    lp.begin(100.0)
     assert lp.check_wait(100.5) is Wait.KEEP
     assert lp.check_wait(101.0) is Wait.REPUBLISH
     assert lp.check_wait(101.5) is Wait.KEEP            # republish counts from the last one
     assert lp.check_wait(102.0) is Wait.REPUBLISH
     assert lp.check_wait(103.0) is Wait.TIME_OUT
-    lp.published(103.0)                                 # a new tick starts its own wait
+    lp.begin(103.0)                                 # a new tick starts its own wait
     assert lp.check_wait(104.0) is Wait.REPUBLISH
 
 
 def test_without_republish_a_waiting_tick_only_times_out():
     lp = loop(timeout=2.0, republish=0.0)
-    lp.published(0.0)
+    lp.begin(0.0)
     assert [lp.check_wait(t) for t in (0.5, 1.0, 1.9, 2.0)] == [Wait.KEEP] * 3 + [Wait.TIME_OUT]
 
 
@@ -109,3 +109,31 @@ def test_progress_is_reported_about_every_tenth_of_the_run_and_never_when_endles
     assert seen == [k / 10 for k in range(11)]
     endless = loop(duration=0.0)
     assert endless.progress() is None and not endless.finished
+
+
+def test_with_a_record_lead_the_state_waits_until_the_recorder_is_close_enough():
+    lp = loop(duration=1.0)
+    lp.record_lead = 3
+    for k in range(3):                     # the first ticks never wait: nothing to record yet
+        assert lp.begin(0.0)
+        send(lp, PLANT_INPUTS, k * TICK)
+        lp.integrate(lp.ready_input())
+    assert lp.begin(0.0) is False and lp.recorder_behind()      # tick 3 needs tick 0 recorded
+    assert lp.check_wait(5.0) is Wait.KEEP                      # no republish of a held state
+    assert lp.recorded(0) is True and lp.state_out              # now it goes out, once
+    assert lp.recorded(TICK) is False
+    send(lp, PLANT_INPUTS, 3 * TICK)
+    lp.integrate(lp.ready_input())
+    assert lp.begin(6.0) is True                                # tick 1 is recorded already
+    assert lp.check_wait(16.0) is Wait.TIME_OUT
+
+
+def test_a_recorder_that_never_records_times_the_held_tick_out():
+    lp = loop(timeout=2.0)
+    lp.record_lead = 1
+    send(lp, PLANT_INPUTS, 0)
+    lp.begin(0.0)
+    lp.integrate(lp.ready_input())
+    assert not lp.begin(10.0)
+    assert lp.check_wait(11.0) is Wait.KEEP and lp.check_wait(12.0) is Wait.TIME_OUT
+    assert not lp.state_out

@@ -49,7 +49,12 @@ _NS = 1_000_000_000
 
 def stamp_ns(header) -> int:
     """A header's stamp as integer nanoseconds."""
-    return header.stamp.sec * _NS + header.stamp.nanosec
+    return time_ns(header.stamp)
+
+
+def time_ns(t: Time) -> int:
+    """``builtin_interfaces/Time`` as integer nanoseconds."""
+    return t.sec * _NS + t.nanosec
 
 
 def to_stamp(ns: int) -> Time:

@@ -40,6 +40,10 @@ TYPES: dict[str, str] = {
 }
 """Every topic of the graph (the recorder writes them all) -> its message type."""
 
+RECORDED = 'recorder/progress'
+"""Lockstep: the stamp (``builtin_interfaces/Time``, latched) of the newest wheel command the
+recorder has written; the plant runs at most ``record_lead`` ticks ahead of it. Not recorded."""
+
 VIZ_SCENE = 'viz/scene'
 VIZ_COURSE = 'viz/course'
 

@@ -70,6 +70,11 @@ SUBSCRIBES = {
 }
 """What each node of the graph subscribes to (``/clock``: the nodes on simulation time)."""
 
+RECORD_LEAD = 8
+"""Lockstep ticks the plant may run ahead of the recorder: under the keep-last-10 history of a
+default-QoS publisher of one message per tick (an outside wheel command), with room for one
+message in flight."""
+
 EXTERNAL = COMMANDS
 """The command channels a run can leave to outside nodes (``run_sil --external``)."""
 
@@ -200,6 +205,8 @@ def node_parameters(scenario: Scenario, config: str, mode: str = 'lockstep',
             if name in params:
                 params[name]['sched_priority'] = priority
     if bag is not None:
+        if mode == 'lockstep':
+            plant['record_lead'] = RECORD_LEAD
         params['arc_tvc_recorder'] = {'use_sim_time': True, 'autostart': False, 'mode': mode,
                                       'bag': str(bag), 'scenario': scenario.name,
                                       'config': config,
@@ -213,6 +220,8 @@ def without(params: dict[str, dict], *names: str) -> dict[str, dict]:
     The other nodes' named peers are worked out again: none waits for a node that is not there.
     """
     kept = {n: dict(p['ros__parameters']) for n, p in params.items() if n not in names}
+    if 'arc_tvc_recorder' in names and 'arc_tvc_plant' in kept:
+        kept['arc_tvc_plant']['record_lead'] = 0        # nothing to wait for
     return _with_peers(kept)
 
 
@@ -222,6 +231,9 @@ def _with_peers(params: dict[str, dict], external: tuple[str, ...] = ()) -> dict
     left_out = {tp.CHANNELS[c] for c in external}
     publishes = {n: set(PUBLISHES[n]) - left_out for n in nodes}
     subscribes = {n: set(SUBSCRIBES[n]) for n in nodes}
+    if params.get('arc_tvc_plant', {}).get('record_lead') and 'arc_tvc_recorder' in params:
+        publishes['arc_tvc_recorder'].add(tp.RECORDED)
+        subscribes['arc_tvc_plant'].add(tp.RECORDED)
     if params.get('arc_tvc_replay', {}).get('mode') == 'realtime':
         subscribes['arc_tvc_replay'] = set()    # it paces itself: the commands only in lockstep
     for n in nodes:

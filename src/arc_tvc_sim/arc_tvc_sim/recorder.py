@@ -21,6 +21,7 @@ from pathlib import Path
 
 import rclpy
 from ament_index_python.packages import get_package_share_directory
+from builtin_interfaces.msg import Time
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.signals import SignalHandlerOptions
@@ -28,6 +29,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_ros import topics as tp
+from arc_tvc_ros.convert import to_stamp
 from arc_tvc_ros.gate import Endpoint, QosMismatches
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
@@ -139,6 +141,12 @@ class RecorderNode(GraphNode):
                 msg_class(TOPICS[topic]), topic,
                 lambda raw, t=topic: self._on_message(t, raw, latched=True), path_qos(),
                 raw=True, event_callbacks=QosMismatches.paired())
+        # Lockstep flow control: the plant waits for this (docs/interfaces.md, "Bags").
+        self.pub_recorded = None
+        if self.lockstep:
+            self.pub_recorded = self.create_publisher(Time, tp.RECORDED,
+                                                      reliable(1, latched=True))
+            self._endpoints.append(Endpoint(self.pub_recorded, needs_peer=False))
         self.create_timer(self.p.flush_period, self.bag.flush,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
@@ -173,6 +181,8 @@ class RecorderNode(GraphNode):
         else:
             t = time.time_ns()
         self.bag.write(cid, t, raw)
+        if topic == tp.WHEEL_COMMAND and self.pub_recorded is not None:
+            self.pub_recorded.publish(to_stamp(t))
 
 
 def main(args: list[str] | None = None) -> None:

@@ -3,9 +3,13 @@
 ``lockstep``: the state of tick k is published, the loop waits until every command tick k
 needs carries ``t_k`` (:class:`~arc_tvc_core.schedule.PlantInputs`), integrates one tick and
 repeats; while it waits it asks for the state to be published again every ``republish`` s, and
-after ``timeout`` s without the commands the run fails. ``realtime``: the car is held at its
-initial state (time stands still) until every channel has had a valid command, at most
-``timeout`` s; then each tick integrates the latest commands under the fallback policy.
+after ``timeout`` s without the commands the run fails. With ``record_lead`` N > 0 the state
+of tick k goes out only once the recorder has recorded the wheel command of tick k - N, so a
+publisher of one message per tick whose history holds more than N (ROS default: 10) is never
+further ahead of the recorder than its history reaches: nothing is lost to the bag.
+``realtime``: the car is held at its initial state (time stands still) until every channel
+has had a valid command, at most ``timeout`` s; then each tick integrates the latest commands
+under the fallback policy.
 
 Times are seconds of a monotonic wall clock, passed in by the caller, so the protocol is
 unit-tested without a clock or a graph.
@@ -47,10 +51,14 @@ class PlantLoop:
     republish : float
         Lockstep: publish a tick's state again after this long without its commands [s]; 0:
         never.
+    record_lead : int
+        Lockstep: ticks the plant may run ahead of the recorder's newest wheel command; 0: no
+        flow control (no recorder in the run).
     """
 
     def __init__(self, plant: Plant, rates: Rates, policy: FallbackPolicy, duration: float,
-                 lockstep: bool, timeout: float, republish: float) -> None:
+                 lockstep: bool, timeout: float, republish: float,
+                 record_lead: int = 0) -> None:
         self.plant = plant
         self.schedule = Schedule(rates)
         self.inputs = PlantInputs(self.schedule, policy)
@@ -58,6 +66,11 @@ class PlantLoop:
         self.lockstep = lockstep
         self.timeout = timeout
         self.republish = republish
+        self.record_lead = record_lead
+        self.recorded_ns = -1
+        """Lockstep: stamp of the newest wheel command the recorder has recorded [ns]."""
+        self.state_out = False
+        """Lockstep: whether the state of the current tick has been published."""
         self.k = 0
         self.holding = not lockstep
         """Realtime: the car is held at its initial state until every input is live."""
@@ -89,9 +102,30 @@ class PlantLoop:
 
     # -- lockstep ----------------------------------------------------------------------------
 
-    def published(self, now: float) -> None:
-        """Lockstep: the state of the current tick was published at ``now``; its wait starts."""
+    def begin(self, now: float) -> bool:
+        """Lockstep: the current tick starts waiting at ``now``; whether its state goes out now.
+
+        If not (the recorder is behind), :meth:`recorded` says when.
+        """
         self._wait_since = self._sent_since = now
+        self.state_out = not self.recorder_behind()
+        return self.state_out
+
+    def recorder_behind(self) -> bool:
+        """Lockstep: whether the recorder is more than ``record_lead`` ticks behind."""
+        return (self.record_lead > 0
+                and self.recorded_ns < self.schedule.stamp(self.k - self.record_lead))
+
+    def recorded(self, stamp_ns: int) -> bool:
+        """Lockstep: the recorder has recorded the wheel command ``stamp_ns``.
+
+        Returns whether the held state of the current tick goes out now.
+        """
+        self.recorded_ns = max(self.recorded_ns, stamp_ns)
+        if self.state_out or self.finished or self.recorder_behind():
+            return False
+        self.state_out = True
+        return True
 
     def ready_input(self) -> np.ndarray | None:
         """Lockstep: the input of the current tick once every command it needs is in."""
@@ -103,7 +137,7 @@ class PlantLoop:
         """Lockstep: what to do at ``now`` while waiting for the current tick's commands."""
         if self._wait_since is not None and now - self._wait_since >= self.timeout:
             return Wait.TIME_OUT
-        if self.republish and now - self._sent_since >= self.republish:
+        if self.state_out and self.republish and now - self._sent_since >= self.republish:
             self._sent_since = now
             return Wait.REPUBLISH
         return Wait.KEEP
