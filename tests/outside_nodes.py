@@ -10,6 +10,7 @@ Python packages is imported. Run as a separate process by tests/test_outside_int
     python tests/outside_nodes.py command steering --bad --record FILE
     python tests/outside_nodes.py listen --record FILE [--durability transient_local]
     python tests/outside_nodes.py path --offset 1.0
+    python tests/outside_nodes.py environment --grade 0.05 --wind -5 [--bad]
 
 Every node writes one JSON line per message it published or received to ``--record`` (flushed,
 so a test can read it while the node runs) and prints ``outside: up <name>`` once its endpoints
@@ -38,6 +39,7 @@ from std_msgs.msg import Header
 
 from arc_tvc_msgs.msg import (
     CamberCommand,
+    Environment,
     SteeringCommand,
     VehicleState,
     WheelCommand,
@@ -232,6 +234,23 @@ class PathNode(Node):
         self.create_timer(0.5, lambda: self.pub.publish(self.msg))
 
 
+class EnvironmentNode(Node):
+    """Publishes one ``arc_tvc_msgs/Environment`` latched, stamped 0.
+
+    A constant grade and a wind along X; ``bad``: first the same with a NaN grade (it must be
+    refused, naming the field).
+    """
+
+    def __init__(self, grade: float, wind: float, bad: bool, record: Recorder) -> None:
+        super().__init__('outside_environment')
+        self.pub = self.create_publisher(Environment, 'environment', qos(2, 'transient_local'))
+        for value in ([float('nan')] if bad else []) + [grade]:
+            msg = Environment(header=Header(frame_id='map'), grade_x=[0.0], grade=[value])
+            msg.wind.x = wind
+            self.pub.publish(msg)
+            record.write(grade=value, wind=wind)
+
+
 def main(argv: list[str]) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest='node', required=True)
@@ -249,6 +268,11 @@ def main(argv: list[str]) -> None:
     path = sub.add_parser('path')
     path.add_argument('--offset', type=float, required=True)
     path.add_argument('--record', help='unused: a planner receives nothing')
+    environment = sub.add_parser('environment')
+    environment.add_argument('--grade', type=float, required=True)
+    environment.add_argument('--wind', type=float, default=0.0)
+    environment.add_argument('--bad', action='store_true')
+    environment.add_argument('--record')
     args = parser.parse_args(argv)
 
     rclpy.init()
@@ -257,6 +281,8 @@ def main(argv: list[str]) -> None:
         node = CommandNode(args.channel, args.stamp, record, args.bad)
     elif args.node == 'listen':
         node = ListenNode(args.depth, args.durability, args.clock, record)
+    elif args.node == 'environment':
+        node = EnvironmentNode(args.grade, args.wind, args.bad, record)
     else:
         node = PathNode(args.offset)
     print(f'outside: up {node.get_name()}', flush=True)

@@ -23,7 +23,7 @@ from arc_tvc_core.config import read_yaml
 from arc_tvc_core.faults import faults_from_mapping
 from arc_tvc_plant.core.params import ActuatorParams, ChassisParams, default_plant_file
 from arc_tvc_plant.core.tire import load_tire
-from arc_tvc_ros.topics import TYPES, VIEWER_TYPES
+from arc_tvc_ros.topics import FLOW_TYPES, TYPES, VIEWER_TYPES
 from arc_tvc_sim.core.log import COLUMNS
 from arc_tvc_sim.core.scenario import load_scenario
 from arc_tvc_tools.param_docs import fmt
@@ -155,10 +155,11 @@ def test_the_readme_package_diagram_has_the_dependencies_of_the_package_xml_file
 def test_the_topic_table_lists_every_topic_of_the_graph_with_its_type():
     rows = table_with(read('docs/interfaces.md'), 'topic', 'type')
     listed = {code(r['topic']): code(r['type']).replace('/', '/msg/') for r in rows}
-    assert listed == {**TYPES, **VIEWER_TYPES}
-    assert not set(TYPES) & set(VIEWER_TYPES)
-    for row in rows:   # the viewer's topics are said not to be recorded, and only they
-        assert ('not recorded' in row['publisher']) == (code(row['topic']) in VIEWER_TYPES)
+    assert listed == {**TYPES, **VIEWER_TYPES, **FLOW_TYPES}
+    assert not set(TYPES) & (set(VIEWER_TYPES) | set(FLOW_TYPES))
+    for row in rows:   # the viewer's and flow control's are said not to be recorded, only they
+        assert ('not recorded' in row['publisher']) == (
+            code(row['topic']) in {**VIEWER_TYPES, **FLOW_TYPES})
 
 
 def test_the_run_log_table_lists_every_column_with_its_shape_and_unit():

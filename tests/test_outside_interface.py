@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import fcntl
 import json
+import math
 import os
 import re
 import signal
@@ -338,6 +339,40 @@ def test_a_stalled_recorder_loses_nothing_a_keep_last_10_publisher_sent(tmp_path
     assert [ns(m.header.stamp) for m in bag['control/wheel_command']] == [
         k * TICK_NS for k in range(n)]
     assert len(records(tmp_path / 'outside.jsonl')) == n
+
+
+def test_an_environment_from_a_topic_acts_as_the_same_one_from_the_scenario_file(
+        tmp_path, procs):
+    """docs/plant.md, "Environment": an environment from a topic equals one from the file.
+
+    An ``arc_tvc_msgs/Environment`` published latched before the run (stamped 0) gives the run
+    of a scenario file with that grade and wind; one with a NaN grade is refused naming the
+    field, never applied, and both are in the bag.
+    """
+    n = 100
+    keys = {'duration': n / 100, 'speed_kmh': 80.0}
+    from_file = tmp_path / 'file'
+    sil = run_sil(procs, from_file, '--scenario', str(scenario(
+        tmp_path, 'graded', environment={'grade': {'angle': [0.05]}, 'wind': [-5.0, 0.0]},
+        **keys)), name='file')
+    assert_completed(sil, from_file)
+    outside = procs.node('environment', 'environment', '--grade', '0.05', '--wind', '-5',
+                         '--bad')
+    wait_line(outside, 'outside: up')
+    from_topic = tmp_path / 'topic'
+    sil = run_sil(procs, from_topic, '--scenario', str(scenario(tmp_path, 'level', **keys)),
+                  name='topic')
+    assert_completed(sil, from_topic)
+    truth = [read_bag(out / 'bag', 'vehicle/truth')['vehicle/truth']
+             for out in (from_file, from_topic)]
+    assert len(truth[0]) == len(truth[1]) == n
+    assert [list(m.fx) for m in truth[1]] == [list(m.fx) for m in truth[0]]
+    assert [list(m.fz) for m in truth[1]] == [list(m.fz) for m in truth[0]]
+    assert kpis(from_topic)['rejected_inputs']['plant'] == {'environment.grade:nonfinite': 1}
+    recorded = read_bag(from_topic / 'bag', 'environment')['environment']
+    assert [math.isnan(m.grade[0]) for m in recorded] == [True, False]
+    log = (from_topic / 'logs' / 'arc_tvc_plant.log').read_text()
+    assert 'environment: message rejected' in log and 'grade: must be finite' in log, log
 
 
 # 2. Commands on the simulation clock are applied; on wall time they are refused.

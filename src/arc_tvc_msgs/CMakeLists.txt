@@ -19,6 +19,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/StepTiming.msg"
   "msg/TrajectoryPoint.msg"
   "msg/Trajectory.msg"
+  "msg/Environment.msg"
   DEPENDENCIES builtin_interfaces std_msgs geometry_msgs nav_msgs
 )
 

@@ -11,6 +11,8 @@ tick protocol is ``core.loop``'s, the schedule and the fallback policy
 
 from __future__ import annotations
 
+from collections import deque
+
 import numpy as np
 from ackermann_msgs.msg import AckermannDriveStamped
 from builtin_interfaces.msg import Time
@@ -19,9 +21,25 @@ from rclpy.clock import Clock, ClockType
 from rosgraph_msgs.msg import Clock as ClockMsg
 from tf2_msgs.msg import TFMessage
 
+from arc_tvc_core.limits import DURATION_MAX_S
 from arc_tvc_core.schedule import CAMBER, STEERING, WHEEL_COMMAND, FallbackPolicy
-from arc_tvc_core.validate import COMMAND_FRAME, camber_reason, steering_reason, torque_reason
-from arc_tvc_msgs.msg import CamberCommand, PlantTruth, SteeringCommand, VehicleState, WheelCommand
+from arc_tvc_core.validate import (
+    COMMAND_FRAME,
+    STATE_FRAME,
+    Reason,
+    camber_reason,
+    steering_reason,
+    torque_reason,
+)
+from arc_tvc_msgs.msg import (
+    CamberCommand,
+    Environment,
+    PlantTruth,
+    SteeringCommand,
+    VehicleState,
+    WheelCommand,
+)
+from arc_tvc_plant.core.environment import environment_update
 from arc_tvc_plant.core.loop import PlantLoop, Wait
 from arc_tvc_plant.node_params import PlantNodeParams, plant_of
 from arc_tvc_ros import convert, topics
@@ -94,6 +112,13 @@ class PlantNode(GraphNode):
                        self._on_command(t, c, msg, f, r),
                        deadline(self.inputs.periods[channel]),
                        required=topic in (topics.CAMBER, topics.WHEEL_COMMAND))
+        # An environment may be stamped ahead of the clock: it applies from its stamp on.
+        self.env_check = Input(mon, topics.ENVIRONMENT, STATE_FRAME,
+                               round((p.duration or DURATION_MAX_S) * 1e9), self._now_ns)
+        self._environments_seen: deque[Environment] = deque(maxlen=16)
+        for latched in (False, True):       # a publisher may latch it or not
+            self.input(Environment, topics.ENVIRONMENT, self._on_environment, required=False,
+                       latched=latched)
         if self.loop.record_lead:
             self.input(Time, topics.RECORDED, self._on_recorded, latched=True)
 
@@ -142,6 +167,23 @@ class PlantNode(GraphNode):
             self.monitor.latency.add(received - self.sent.pop(stamp))
         if self.p.lockstep:
             self._try_advance()
+
+    def _on_environment(self, msg: Environment) -> None:
+        if msg in self._environments_seen:  # the same one from the other reader
+            return
+        self._environments_seen.append(msg)
+        update = environment_update(*convert.environment_fields(msg))
+        stamp = self.env_check.accept(msg, update if isinstance(update, Reason) else None)
+        if stamp is None:
+            return
+        if stamp == 0 and self.loop.k == 0 and (not self.active or self.loop.holding):
+            # Before the car moves: the run starts on it, as on a scenario's environment.
+            self.loop.plant = plant_of(self.p, update)
+            when = 'the initial environment'
+        else:
+            self.loop.environments.add(stamp, update)
+            when = f'applies from t = {stamp * 1e-9:.3f} s'
+        self.get_logger().info(f'{topics.ENVIRONMENT}: {when}: {update.to_mapping()}')
 
     def _silent(self, channels: list[str]) -> str:
         """The topics of silent input channels, each with its publishers and last rejection."""

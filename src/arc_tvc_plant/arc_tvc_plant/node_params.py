@@ -82,9 +82,9 @@ class PlantNodeParams(LoopParams):
         return environment_from_text(self.environment)
 
 
-def plant_of(p: PlantNodeParams) -> Plant:
-    """The plant core of these parameters."""
+def plant_of(p: PlantNodeParams, environment: Environment | None = None) -> Plant:
+    """The plant core of these parameters (``environment``: in place of ``p.environment``)."""
     params = load_plant_params(p.plant_file or None, vehicle_path=p.vehicle_file or None,
                                tire_path=p.tire_file or None)
     return build_plant(params, 1.0 / p.plant_hz, p.mu, p.speed, (p.x0, p.y0, p.psi0),
-                       parse_faults(p.faults), p.road(), p.environment_spec())
+                       parse_faults(p.faults), p.road(), environment or p.environment_spec())

@@ -11,9 +11,11 @@ from arc_tvc_core.vehicle import G
 from arc_tvc_plant.core import dynamics as dyn
 from arc_tvc_plant.core.environment import (
     Environment,
+    EnvironmentUpdates,
     RoadProfile,
     environment_from_mapping,
     environment_from_text,
+    environment_update,
 )
 from arc_tvc_plant.core.params import load_plant_params
 from arc_tvc_plant.core.plant import Plant
@@ -169,3 +171,41 @@ def test_bad_environment_text_is_a_value_error_naming_the_key():
         environment_from_text('grade: [')
     with pytest.raises(ValueError, match='wind'):
         environment_from_text('wind: [100.0, 0.0]')
+
+
+def test_an_environment_message_reads_as_the_scenario_mapping_of_the_same_values():
+    env = Environment(grade=RoadProfile(x=(0.0, 100.0), angle=(0.0, 0.05)),
+                      bank=RoadProfile(angle=(-0.02,)), wind=(-5.0, 2.0))
+    assert environment_update([0.0, 100.0], [0.0, 0.05], [0.0], [-0.02],
+                              [-5.0, 2.0, 0.0]) == env
+    assert environment_update([], [], [], [], [0.0, 0.0, 0.0]) == Environment()
+
+
+@pytest.mark.parametrize('fields, field, kind', [
+    (([0.0, 0.0], [0.0, 0.1], [], [], [0, 0, 0]), 'grade_x', 'out_of_range'),
+    (([0.0], [0.0, 0.1], [], [], [0, 0, 0]), 'grade_x', 'wrong_size'),
+    (([], [], [0.0], [], [0, 0, 0]), 'bank', 'wrong_size'),
+    (([], [], [0.0], [0.5], [0, 0, 0]), 'bank', 'out_of_range'),
+    (([], [], [], [0.5], [0, 0, 0]), 'bank_x', 'wrong_size'),
+    (([], [float('nan')], [], [], [0, 0, 0]), 'grade', 'nonfinite'),
+    (([], [], [], [], [0, float('inf'), 0]), 'wind', 'nonfinite'),
+    (([], [], [], [], [100.0, 0, 0]), 'wind', 'out_of_range'),
+    (([], [], [], [], [1.0, 0, 2.0]), 'wind.z', 'out_of_range'),
+])
+def test_a_bad_environment_message_is_refused_naming_its_field(fields, field, kind):
+    reason = environment_update(*fields)
+    assert not isinstance(reason, Environment)
+    assert (reason.field, reason.kind) == (field, kind)
+    assert str(reason).startswith(f'{field}: ')
+
+
+def test_an_environment_applies_from_its_stamp_the_newest_one_reached_wins():
+    updates = EnvironmentUpdates()
+    a, b, c = (Environment(wind=(w, 0.0)) for w in (1.0, 2.0, 3.0))
+    updates.add(0, a)
+    updates.add(50, b)
+    updates.add(60, c)
+    assert updates.due(0) == a and updates.due(0) is None
+    assert updates.due(40) is None
+    assert updates.due(70) == c          # b was overtaken before a tick reached it
+    assert updates.due(1000) is None

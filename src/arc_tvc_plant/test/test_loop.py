@@ -10,6 +10,7 @@ from arc_tvc_core.schedule import (
     FallbackPolicy,
     Rates,
 )
+from arc_tvc_plant.core.environment import Environment
 from arc_tvc_plant.core.loop import PlantLoop, Wait
 
 TICK = 10_000_000     # ns, 100 Hz
@@ -17,13 +18,17 @@ TORQUE = np.array([1.0, 2.0, 3.0, 4.0])
 
 
 class CountingPlant:
-    """Records every plant step's input (the loop only steps the plant)."""
+    """Records every plant step's input and environment (all the loop does to a plant)."""
 
     def __init__(self) -> None:
         self.inputs: list[np.ndarray] = []
+        self.environments: list[tuple[int, Environment]] = []
 
     def step(self, u: np.ndarray) -> None:
         self.inputs.append(u.copy())
+
+    def set_environment(self, environment: Environment) -> None:
+        self.environments.append((len(self.inputs), environment))
 
 
 def loop(lockstep: bool = True, duration: float = 0.05, timeout: float = 10.0,
@@ -137,3 +142,14 @@ def test_a_recorder_that_never_records_times_the_held_tick_out():
     assert not lp.begin(10.0)
     assert lp.check_wait(11.0) is Wait.KEEP and lp.check_wait(12.0) is Wait.TIME_OUT
     assert not lp.state_out
+
+
+def test_an_environment_applies_from_the_first_tick_at_or_after_its_stamp():
+    lp = loop(duration=1.0)
+    wind = Environment(wind=(5.0, 0.0))
+    lp.environments.add(TICK + 1, wind)               # between ticks 1 and 2
+    for k in range(3):
+        send(lp, PLANT_INPUTS, k * TICK)
+        lp.integrate(lp.ready_input())
+    # Applied before the 10 plant steps of tick 2 (20 steps done), once.
+    assert lp.plant.environments == [(20, wind)]

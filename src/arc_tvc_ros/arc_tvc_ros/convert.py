@@ -157,6 +157,17 @@ def wheel_message(result, delta_mz: float, fx_demand: float, failed: np.ndarray,
                         fallback=bool(result.fallback), solver_status=result.status)
 
 
+def environment_fields(msg) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                      np.ndarray]:
+    """``arc_tvc_msgs/Environment`` as (grade_x, grade, bank_x, bank, wind), wind shape (3,).
+
+    The plant's ``environment_update`` makes the environment of them (or says why not).
+    """
+    return (np.asarray(msg.grade_x, dtype=float), np.asarray(msg.grade, dtype=float),
+            np.asarray(msg.bank_x, dtype=float), np.asarray(msg.bank, dtype=float),
+            np.array([msg.wind.x, msg.wind.y, msg.wind.z]))
+
+
 def steering_value(msg) -> float:
     return msg.delta_f
 

@@ -19,6 +19,7 @@ MPC_STATUS = 'control/mpc_status'
 PATH = 'planning/path'
 TRAJECTORY = 'planning/trajectory'
 TIMING = 'timing'
+ENVIRONMENT = 'environment'
 DIAGNOSTICS = '/diagnostics'
 
 TYPES: dict[str, str] = {
@@ -36,13 +37,17 @@ TYPES: dict[str, str] = {
     PATH: 'nav_msgs/msg/Path',
     TRAJECTORY: 'arc_tvc_msgs/msg/Trajectory',
     TIMING: 'arc_tvc_msgs/msg/StepTiming',
+    ENVIRONMENT: 'arc_tvc_msgs/msg/Environment',
     DIAGNOSTICS: 'diagnostic_msgs/msg/DiagnosticArray',
 }
 """Every topic of the graph (the recorder writes them all) -> its message type."""
 
 RECORDED = 'recorder/progress'
-"""Lockstep: the stamp (``builtin_interfaces/Time``, latched) of the newest wheel command the
-recorder has written; the plant runs at most ``record_lead`` ticks ahead of it. Not recorded."""
+
+FLOW_TYPES: dict[str, str] = {RECORDED: 'builtin_interfaces/msg/Time'}
+"""The graph's flow control -> its message type. Not recorded. ``recorder/progress``
+(lockstep, latched): the stamp of the newest wheel command the recorder has written; the plant
+runs at most ``record_lead`` ticks ahead of it."""
 
 VIZ_SCENE = 'viz/scene'
 VIZ_COURSE = 'viz/course'

@@ -34,12 +34,12 @@ from arc_tvc_ros.gate import Endpoint, QosMismatches
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
-from arc_tvc_ros.qos import path_qos, reliable
+from arc_tvc_ros.qos import reliable
 from arc_tvc_ros.runtime import StopSignals, init, make_executor, settle_heap, warm_logging
 from arc_tvc_sim.bag import TOPICS, BagWriter, qos_dict, stamp_of
 
-LATCHED = (tp.PATH, tp.TRAJECTORY)
-"""Topics published latched (transient local) by planners."""
+LATCHED = (tp.PATH, tp.TRAJECTORY, tp.ENVIRONMENT)
+"""Topics an outside node may publish latched (transient local): planners, the environment."""
 
 READER_DEPTH = 10000
 """History of the recorder's readers: a sample in the reader history is acknowledged to the
@@ -139,7 +139,8 @@ class RecorderNode(GraphNode):
         for topic in LATCHED:
             self.create_subscription(
                 msg_class(TOPICS[topic]), topic,
-                lambda raw, t=topic: self._on_message(t, raw, latched=True), path_qos(),
+                lambda raw, t=topic: self._on_message(t, raw, latched=True),
+                reliable(READER_DEPTH, latched=True),
                 raw=True, event_callbacks=QosMismatches.paired())
         # Lockstep flow control: the plant waits for this (docs/interfaces.md, "Bags").
         self.pub_recorded = None

@@ -1,9 +1,11 @@
-"""External influences on the car: road grade and bank along ground X, and a constant wind.
+"""External influences on the car: road grade and bank along ground X, and a wind.
 
 One frozen object, :class:`Environment`, read strictly from the ``environment:`` mapping of a
-scenario (docs/plant.md, "Environment"). The plant applies it (:meth:`Plant.set_environment
-<arc_tvc_plant.core.plant.Plant.set_environment>`); the controllers are not told of it (like
-the road friction, it is what the car meets, not what it knows).
+scenario (docs/plant.md, "Environment"), or from an ``arc_tvc_msgs/Environment`` message during
+a run (:func:`environment_update`, :class:`EnvironmentUpdates`). The plant applies it
+(:meth:`Plant.set_environment <arc_tvc_plant.core.plant.Plant.set_environment>`); the
+controllers are not told of it (like the road friction, it is what the car meets, not what it
+knows).
 
 Geometry: under the car the road is the plane through the contact patch whose slope along
 ground +X is the grade angle and along ground +Y the bank angle, both taken at the CG's ground
@@ -17,12 +19,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from arc_tvc_core.config import ConfigError, from_mapping, parse_yaml, require
+from arc_tvc_core.validate import Reason
 
 ANGLE_MAX = 0.35
 """Largest grade or bank angle accepted [rad] (20 deg, a 36 % grade)."""
@@ -122,3 +126,68 @@ def environment_from_text(text: str) -> Environment:
         return environment_from_mapping(data, 'environment')
     except ConfigError as exc:
         raise ValueError(str(exc).removeprefix('environment: ')) from exc
+
+
+_FIELDS = {'grade.angle': 'grade', 'grade.x': 'grade_x', 'bank.angle': 'bank',
+           'bank.x': 'bank_x', 'wind': 'wind'}
+"""The ``environment:`` mapping's keys -> the ``arc_tvc_msgs/Environment`` fields."""
+
+
+def environment_update(grade_x: Sequence[float], grade: Sequence[float],
+                       bank_x: Sequence[float], bank: Sequence[float],
+                       wind: Sequence[float]) -> Environment | Reason:
+    """The :class:`Environment` of an ``arc_tvc_msgs/Environment``'s fields, or why not.
+
+    Parameters
+    ----------
+    grade_x, grade, bank_x, bank : sequence of float
+        The road profiles' points: ground X [m] and angle [rad]; both empty: level.
+    wind : sequence of 3 floats
+        Air velocity over the ground in map axes [m/s]; z must be 0.
+
+    Returns
+    -------
+    Environment or Reason
+        The reason names the message's field (``grade_x: must increase strictly``).
+    """
+    fields = {'grade_x': grade_x, 'grade': grade, 'bank_x': bank_x, 'bank': bank, 'wind': wind}
+    for name, values in fields.items():
+        if not np.all(np.isfinite(np.asarray(values, dtype=float))):
+            return Reason(name, 'nonfinite', 'must be finite')
+    if wind[2] != 0.0:
+        return Reason('wind.z', 'out_of_range', 'must be 0 (the wind is horizontal)')
+    data: dict[str, Any] = {'wind': [float(wind[0]), float(wind[1])]}
+    for name in ('grade', 'bank'):
+        if len(fields[name]) or len(fields[f'{name}_x']):
+            data[name] = {'x': [float(v) for v in fields[f'{name}_x']],
+                          'angle': [float(v) for v in fields[name]]}
+    try:
+        return environment_from_mapping(data, 'environment')
+    except ConfigError as exc:
+        key = exc.key.removeprefix('environment.')
+        kind = ('wrong_size' if 'as many points' in exc.message or 'at least one' in exc.message
+                else 'out_of_range')
+        return Reason(_FIELDS.get(key, key), kind, exc.message)
+
+
+class EnvironmentUpdates:
+    """Environments that take effect from their stamps on (the plant's ``environment`` input).
+
+    Stamps arrive increasing (the input's stamp rule). :meth:`due` gives the newest one whose
+    stamp has been reached, so an environment applies from the first tick stamped at or after
+    it, and one published ahead of the plant's clock applies exactly there.
+    """
+
+    def __init__(self) -> None:
+        self._pending: list[tuple[int, Environment]] = []
+
+    def add(self, stamp_ns: int, environment: Environment) -> None:
+        """Queue ``environment`` to apply from ``stamp_ns`` [ns] on."""
+        self._pending.append((stamp_ns, environment))
+
+    def due(self, t_ns: int) -> Environment | None:
+        """The newest queued environment stamped at or before ``t_ns``, if any (taken)."""
+        taken = None
+        while self._pending and self._pending[0][0] <= t_ns:
+            taken = self._pending.pop(0)[1]
+        return taken

@@ -22,6 +22,7 @@ import enum
 import numpy as np
 
 from arc_tvc_core.schedule import FallbackPolicy, PlantInputs, Rates, Schedule
+from arc_tvc_plant.core.environment import EnvironmentUpdates
 from arc_tvc_plant.core.plant import Plant
 
 
@@ -62,6 +63,8 @@ class PlantLoop:
         self.plant = plant
         self.schedule = Schedule(rates)
         self.inputs = PlantInputs(self.schedule, policy)
+        self.environments = EnvironmentUpdates()
+        """Environments received during the run, each applied from its stamp on."""
         self.n_ticks = rates.n_ticks(duration)
         self.lockstep = lockstep
         self.timeout = timeout
@@ -95,7 +98,13 @@ class PlantLoop:
         return None
 
     def integrate(self, u: np.ndarray) -> None:
-        """Integrate one tick with input ``u``, shape (6,) (see ``PlantInputs.input``)."""
+        """Integrate one tick with input ``u``, shape (6,) (see ``PlantInputs.input``).
+
+        An environment whose stamp the tick has reached applies from this tick on.
+        """
+        environment = self.environments.due(self.stamp_ns)
+        if environment is not None:
+            self.plant.set_environment(environment)
         for _ in range(self.schedule.rates.steps_per_tick):
             self.plant.step(u)
         self.k += 1
