@@ -501,17 +501,18 @@ def test_two_runs_on_different_domains_at_once_equal_a_run_alone(tmp_path):
 
 
 def test_a_recorder_that_lags_at_the_end_still_gets_every_message(tmp_path):
-    """The recorder stopped over the last 20 % of a lockstep run and the graph's drain.
+    """The recorder stopped as a lockstep run ends, over the graph's drain.
 
-    Its writers hold the samples it has not acknowledged (40 states, within their depth of
-    100); destroyed at the stop, they would take them along (the tail of the 100 Hz topics was
-    lost so on a loaded machine). Every node waits for the acknowledgments first.
+    Its writers hold the samples it has not acknowledged (up to the plant's ``record_lead`` of
+    ticks behind: the plant never runs further ahead); destroyed at the stop, they would take
+    them along (the tail of the 100 Hz topics was lost so on a loaded machine). Every node
+    waits for the acknowledgments first.
     """
     scenario = load_scenario(short_scenario(tmp_path, 2.0))
     paused = threading.Event()
 
     def progress(fraction: float) -> None:
-        if fraction >= 0.8 and not paused.is_set():
+        if fraction >= 1.0 and not paused.is_set():
             os.kill(graph.children['arc_tvc_recorder'].proc.pid, signal.SIGSTOP)
             paused.set()
 

@@ -28,8 +28,10 @@ from arc_tvc_sim.graph import GraphError, node_parameters, replay_parameters, ru
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 CONFIG = 'afs_tvc_ac'
-DETERMINISTIC = [t for t in TOPICS if t not in (*WALL_TIME_TOPICS, tp.ACKERMANN)]
-"""Every topic our graph publishes but the wall-clock ones (the Ackermann input is outside's)."""
+DETERMINISTIC = [t for t in TOPICS
+                 if t not in (*WALL_TIME_TOPICS, tp.ACKERMANN, tp.ENVIRONMENT)]
+"""Every topic our graph publishes but the wall-clock ones (the Ackermann and environment
+inputs are outside nodes')."""
 EXTERNAL = Path(__file__).with_name('external_nodes.py')
 
 

@@ -20,6 +20,7 @@ import yaml
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
+from test_graph_stack import DETERMINISTIC
 from visualization_msgs.msg import Marker, MarkerArray
 
 from arc_tvc_core.vehicle import load_vehicle
@@ -27,7 +28,7 @@ from arc_tvc_ros import convert
 from arc_tvc_ros import topics as tp
 from arc_tvc_ros.qos import markers_qos, path_qos
 from arc_tvc_ros.runtime import dds_env
-from arc_tvc_sim.bag import TOPICS, WALL_TIME_TOPICS, compare_payloads, payloads, read_messages
+from arc_tvc_sim.bag import compare_payloads, payloads, read_messages
 from arc_tvc_sim.core.iso3888 import Footprint
 from arc_tvc_sim.core.scenario import load_scenario, scenario_dir
 from arc_tvc_sim.core.scene import course_cones
@@ -38,7 +39,6 @@ from arc_tvc_tools.live_client import LiveClient, live_url
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = 'afs_tvc_ac'
-DETERMINISTIC = [t for t in TOPICS if t not in (*WALL_TIME_TOPICS, tp.ACKERMANN)]
 DURATION = 3.0
 ODOM = '/vehicle/odom'
 LATER = (ODOM, '/timing', '/diagnostics')

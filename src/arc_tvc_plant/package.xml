@@ -15,6 +15,7 @@
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>ackermann_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-numba</exec_depend>
 

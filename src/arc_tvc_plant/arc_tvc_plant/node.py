@@ -11,8 +11,6 @@ tick protocol is ``core.loop``'s, the schedule and the fallback policy
 
 from __future__ import annotations
 
-from collections import deque
-
 import numpy as np
 from ackermann_msgs.msg import AckermannDriveStamped
 from builtin_interfaces.msg import Time
@@ -21,26 +19,11 @@ from rclpy.clock import Clock, ClockType
 from rosgraph_msgs.msg import Clock as ClockMsg
 from tf2_msgs.msg import TFMessage
 
-from arc_tvc_core.limits import DURATION_MAX_S
 from arc_tvc_core.schedule import CAMBER, STEERING, WHEEL_COMMAND, FallbackPolicy
-from arc_tvc_core.validate import (
-    COMMAND_FRAME,
-    STATE_FRAME,
-    Reason,
-    camber_reason,
-    steering_reason,
-    torque_reason,
-)
-from arc_tvc_msgs.msg import (
-    CamberCommand,
-    Environment,
-    PlantTruth,
-    SteeringCommand,
-    VehicleState,
-    WheelCommand,
-)
-from arc_tvc_plant.core.environment import environment_update
+from arc_tvc_core.validate import COMMAND_FRAME, camber_reason, steering_reason, torque_reason
+from arc_tvc_msgs.msg import CamberCommand, PlantTruth, SteeringCommand, VehicleState, WheelCommand
 from arc_tvc_plant.core.loop import PlantLoop, Wait
+from arc_tvc_plant.environment_input import EnvironmentInput
 from arc_tvc_plant.node_params import PlantNodeParams, plant_of
 from arc_tvc_ros import convert, topics
 from arc_tvc_ros.inputs import Input
@@ -112,13 +95,8 @@ class PlantNode(GraphNode):
                        self._on_command(t, c, msg, f, r),
                        deadline(self.inputs.periods[channel]),
                        required=topic in (topics.CAMBER, topics.WHEEL_COMMAND))
-        # An environment may be stamped ahead of the clock: it applies from its stamp on.
-        self.env_check = Input(mon, topics.ENVIRONMENT, STATE_FRAME,
-                               round((p.duration or DURATION_MAX_S) * 1e9), self._now_ns)
-        self._environments_seen: deque[Environment] = deque(maxlen=16)
-        for latched in (False, True):       # a publisher may latch it or not
-            self.input(Environment, topics.ENVIRONMENT, self._on_environment, required=False,
-                       latched=latched)
+        self.environment = EnvironmentInput(self, self.loop, p.duration,
+                                            lambda env: plant_of(p, env))
         if self.loop.record_lead:
             self.input(Time, topics.RECORDED, self._on_recorded, latched=True)
 
@@ -167,34 +145,6 @@ class PlantNode(GraphNode):
             self.monitor.latency.add(received - self.sent.pop(stamp))
         if self.p.lockstep:
             self._try_advance()
-
-    def _on_environment(self, msg: Environment) -> None:
-        if msg in self._environments_seen:  # the same one from the other reader
-            return
-        self._environments_seen.append(msg)
-        update = environment_update(*convert.environment_fields(msg))
-        stamp = self.env_check.accept(msg, update if isinstance(update, Reason) else None)
-        if stamp is None:
-            return
-        if stamp == 0 and self.loop.k == 0 and (not self.active or self.loop.holding):
-            # Before the car moves: the run starts on it, as on a scenario's environment.
-            self.loop.plant = plant_of(self.p, update)
-            when = 'the initial environment'
-        else:
-            self.loop.environments.add(stamp, update)
-            when = f'applies from t = {stamp * 1e-9:.3f} s'
-        self.get_logger().info(f'{topics.ENVIRONMENT}: {when}: {update.to_mapping()}')
-
-    def _silent(self, channels: list[str]) -> str:
-        """The topics of silent input channels, each with its publishers and last rejection."""
-        parts = []
-        for channel in channels:
-            topic = topics.CHANNELS[channel]
-            rejected = self.monitor.rejections.last.get(topic)
-            parts.append(f'{topic} (publishers: {self.monitor.source(topic)}'
-                         + (f'; every message rejected, the last: {rejected})' if rejected
-                            else ')'))
-        return ', '.join(parts)
 
     def _step(self, u: np.ndarray, start: float) -> None:
         # The truth carries the commands the plant applies, so it goes out once u is known.
@@ -245,7 +195,7 @@ class PlantNode(GraphNode):
                          f'command of tick {self.loop.k - self.loop.record_lead} within '
                          f'{self.p.timeout:g} s (record_lead {self.loop.record_lead})')
         elif wait is Wait.TIME_OUT:
-            self._finish(f'{tick}: no {self._silent(self.loop.missing())} within '
+            self._finish(f'{tick}: no {self.monitor.silent_inputs(self.loop.missing())} within '
                          f'{self.p.timeout:g} s')
         elif wait is Wait.REPUBLISH:
             self._publish_state()
@@ -262,7 +212,8 @@ class PlantNode(GraphNode):
                 if self.loop.hold_expired(start):
                     self.rt_timer.cancel()
                     self._finish(f'realtime: the car held at its initial state for '
-                                 f'{self.p.timeout:g} s: no valid {self._silent(silent)}')
+                                 f'{self.p.timeout:g} s: no valid '
+                                 f'{self.monitor.silent_inputs(silent)}')
                 return
             self.get_logger().info('every input live: the run starts')
         u, stale = self.inputs.realtime_input(start)

@@ -15,7 +15,7 @@ from arc_tvc_core.validate import Reason, Rejections
 from arc_tvc_msgs.msg import StepTiming
 from arc_tvc_ros.gate import UNKNOWN_NODE, QosMismatches
 from arc_tvc_ros.qos import DEPTH, diagnostics_qos, reliable, timing_qos
-from arc_tvc_ros.topics import DIAGNOSTICS, TIMING
+from arc_tvc_ros.topics import CHANNELS, DIAGNOSTICS, TIMING
 
 
 def wall() -> float:
@@ -125,6 +125,20 @@ class StepMonitor:
         return self._node.create_subscription(
             cls, topic, callback, reliable(DEPTH, latched=latched),
             event_callbacks=self.mismatches.subscription(topic))
+
+    def silent_inputs(self, channels: list[str]) -> str:
+        """The topics of silent command channels, each with its publishers and last rejection.
+
+        ``channels``: names of ``arc_tvc_core.schedule``'s channels (``topics.CHANNELS``).
+        """
+        parts = []
+        for channel in channels:
+            topic = CHANNELS[channel]
+            rejected = self.rejections.last.get(topic)
+            parts.append(f'{topic} (publishers: {self.source(topic)}'
+                         + (f'; every message rejected, the last: {rejected})' if rejected
+                            else ')'))
+        return ', '.join(parts)
 
     def source(self, topic: str) -> str:
         """Node names of the publishers of ``topic``, from the DDS graph; remembered once seen.
