@@ -104,6 +104,10 @@ def test_the_prediction_read_from_the_cdr_is_the_deserialized_one():
     for _ in range(100):
         # Random strings everywhere shift every alignment; up to 30 predicted poses.
         msg = fill(MpcStatus, rng, seq_len=int(rng.integers(0, 31)))
+        if rng.random() < 0.5:   # one frame_id for all, as the MPC sends: read at one stride
+            frame = msg.predicted_path.header.frame_id
+            for pose in msg.predicted_path.poses:
+                pose.header.frame_id = frame
         raw = serialize_message(msg)
         stamp, xy = convert.prediction_of_cdr(raw)
         ref = deserialize_message(raw, MpcStatus)

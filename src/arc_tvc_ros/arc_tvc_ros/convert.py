@@ -288,10 +288,11 @@ def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
     """Stamp [ns] and predicted positions (n, 2) [m] of a serialized ``MpcStatus``.
 
     Read from the CDR as Fast DDS writes it (little endian, alignment from the end of the
-    4-byte encapsulation header), field by field of MpcStatus.msg; the rest is skipped.
-    ``rclpy.serialization.deserialize_message`` builds five objects per predicted pose (about
-    0.4 ms a message), which the live view cannot afford at the MPC's rate. Raises ValueError
-    for a payload that is not little-endian CDR or is too short.
+    4-byte encapsulation header), field by field of MpcStatus.msg up to the predicted path,
+    whose poses are read at one stride as a path's (:func:`path_reference_of_cdr`); the rest is
+    skipped. ``rclpy.serialization.deserialize_message`` builds five objects per predicted pose
+    (about 0.4 ms a message), which the live view cannot afford at the MPC's rate. Raises
+    ValueError for a payload that is not little-endian CDR or is too short.
     """
     if len(raw) < 12 or raw[1] != 1:
         raise ValueError('MpcStatus: not a little-endian CDR payload')
@@ -306,17 +307,10 @@ def prediction_of_cdr(raw: bytes) -> tuple[int, np.ndarray]:
         offset = skip_string(skip_string(offset))       # config, solver_status
         offset = _aligned(offset + 2, 4) + 4            # solved, fallback; iterations
         offset = _aligned(offset, 8) + 5 * 8            # solve_time ... e_psi
-        offset = skip_string(_aligned(offset, 4) + 8)   # predicted_path.header
-        offset = _aligned(offset, 4)
-        (n,) = struct.unpack_from('<I', data, offset)
-        offset += 4
-        xy = np.empty((n, 2))
-        for i in range(n):                              # PoseStamped: header, position, ...
-            offset = _aligned(skip_string(_aligned(offset, 4) + 8), 8)
-            xy[i] = struct.unpack_from('<2d', data, offset)
-            offset += 7 * 8
-    except (struct.error, ValueError) as exc:
+        _, x, y, _ = _path_cdr(raw, False, _aligned(offset, 4))   # predicted_path
+    except (struct.error, ValueError, UnicodeDecodeError) as exc:
         raise ValueError(f'MpcStatus: truncated payload ({exc})') from exc
+    xy = np.column_stack([x, y])
     return sec * _NS + nanosec, xy
 
 
@@ -408,13 +402,15 @@ def path_reference_of_cdr(raw: bytes, trajectory: bool, speed: float
     return (reason, None) if reason else (None, ReferencePath(x, y, v))
 
 
-def _path_cdr(raw: bytes, trajectory: bool
+def _path_cdr(raw: bytes, trajectory: bool, start: int = 0
               ) -> tuple[str, np.ndarray, np.ndarray, np.ndarray | None]:
     """(frame_id, x, y, speeds or None) of a Path or Trajectory payload (XCDR1, either endian).
 
-    Offsets align to the primitive's size counted from the end of the 4-byte encapsulation
-    header. A Trajectory's points have a fixed size (88 bytes from the first pose on); a
-    Path's poses carry a frame_id string each, so their offsets are found one by one.
+    The message, or a Path field of one at ``start`` (an offset aligned to 4 in the data after
+    the encapsulation header, where its header's stamp begins). Offsets align to the
+    primitive's size counted from the end of the 4-byte encapsulation header. A Trajectory's
+    points have a fixed size (88 bytes from the first pose on); a Path's poses carry a frame_id
+    string each, so their offsets are found one by one.
     """
     if len(raw) < 4 or raw[0] != 0 or raw[1] not in (0, 1):
         raise ValueError('not a CDR payload')
@@ -428,11 +424,11 @@ def _path_cdr(raw: bytes, trajectory: bool
     def string_end(at: int) -> int:
         return _cdr_string(body, at, byteorder)[0]
 
-    at, frame = _cdr_string(body, 8, byteorder)   # after header.stamp (8 bytes)
+    at, frame = _cdr_string(body, start + 8, byteorder)   # after header.stamp (8 bytes)
     at = _aligned(at, 4)
     (count,) = u32.unpack_from(body, at)
     at += 4
-    if count * (88 if trajectory else 64) > size:
+    if count * (88 if trajectory else 64) > size - at:
         raise ValueError(f'{count} elements cannot fit in {size} bytes')
     if trajectory:
         pose = _aligned(at + 8, 8)            # after time_from_start, aligned to 8
