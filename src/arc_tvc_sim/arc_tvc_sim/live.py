@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import foxglove
 from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 from visualization_msgs.msg import MarkerArray
 
@@ -58,6 +59,11 @@ NAME = 'arc_tvc_live'
 HOST = '127.0.0.1'
 DEFAULT_PORT = 8765
 COURSES = ('iso3888', 'none')
+RELAY_HZ = 25.0
+"""Default rate of the relay [Hz of wall time]: a viewer's frame rate. Woken by each message
+(450 a second for the layout's channels), the live view spent more time being woken (the
+executor's dispatch, the kernel's thread switches, the server's) than on the messages
+(docs/history/live-view.md)."""
 
 
 @dataclass(frozen=True)
@@ -72,6 +78,9 @@ class LiveParams(NodeParams):
                         'simulated time]', SCENE_HZ)
     series_hz: float = d('rate of the plotted series [Hz of simulated time]',
                          LIVE_SERIES_HZ)
+    relay_hz: float = d('rate at which the readers are emptied and what they hold is relayed and '
+                        'drawn [Hz of wall time]: one wake-up per period, not one per message',
+                        RELAY_HZ)
     backlog: int = d('messages the server keeps per client; a client that falls behind loses '
                      'the oldest', 1024)
     markers: bool = d('publish the scene as rviz markers on viz/scene and viz/course', True)
@@ -83,7 +92,7 @@ class LiveParams(NodeParams):
         require(0 <= self.port <= 65535, 'port', 'must be in [0, 65535]')
         require(self.course in COURSES, 'course',
                 f'expected one of {list(COURSES)}, got {self.course!r}')
-        for name in ('scene_hz', 'series_hz'):
+        for name in ('scene_hz', 'series_hz', 'relay_hz'):
             require(0.0 < getattr(self, name) <= 1000.0, name, 'must be in (0, 1000] Hz')
         require(self.backlog >= 1, 'backlog', 'must be >= 1')
         require(0 <= self.nice <= 19, 'nice', 'must be in [0, 19]')
@@ -132,6 +141,8 @@ class _Listener(foxglove.ServerListener):
             return {topic for topic, n in self.subscribers.items() if n > 0}
 
 
+CLOCKS = (tp.CLOCK, tp.STATE)
+"""Topics whose stamps are the plant's time, the server's."""
 ALWAYS = (tp.PATH, tp.TRAJECTORY)
 """Topics the live view always hears: the path of the course and of e_y."""
 
@@ -163,6 +174,10 @@ class LiveNode(GraphNode):
         self.listener = _Listener()
         self.readers: dict[str, list] = {}
         """Topic -> its readers, only while a client or an rviz display needs the topic."""
+        self.reader_node = Node(f'{NAME}_readers', namespace=self.get_namespace(),
+                                use_global_arguments=False, start_parameter_services=False,
+                                enable_rosout=False)
+        """The readers' node, in no executor: :meth:`_drain` takes what they hold."""
         self._latest: dict[str, bytes] = {}
         self.undecodable: Counter = Counter()
         self.clock_ns = 0
@@ -186,7 +201,9 @@ class LiveNode(GraphNode):
             self.pub_course = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_COURSE,
                                                               path_qos())
         self._follow()
-        self.create_timer(0.1, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(0.1, self._poll, clock=steady)
+        self.create_timer(1.0 / self.p.relay_hz, self._drain, clock=steady)
 
     def needed(self) -> set[str]:
         """The graph's topics someone needs now.
@@ -206,18 +223,43 @@ class LiveNode(GraphNode):
         """Subscribe to the topics needed, leave those no longer needed.
 
         Every reader is best effort (no writer waits for it); the latched path has a reliable,
-        transient-local one too, which gets what was published before it joined.
+        transient-local one too, which gets what was published before it joined. They belong to
+        :attr:`reader_node`, which no executor spins: :meth:`_drain` empties them.
         """
         needed = self.needed()
         for topic in set(self.readers) - needed:
             for sub in self.readers.pop(topic):
-                self.destroy_subscription(sub)
+                self.reader_node.destroy_subscription(sub)
         for topic in needed - set(self.readers):
             qos_list = [viewer_qos()] + ([path_qos()] if topic in LATCHED else [])
             self.readers[topic] = [
-                self.create_subscription(self.classes[topic], topic,
-                                         lambda raw, t=topic: self._on_raw(t, raw), qos,
-                                         raw=True) for qos in qos_list]
+                self.reader_node.create_subscription(
+                    self.classes[topic], self.resolve_topic_name(topic), _never, qos, raw=True)
+                for qos in qos_list]
+
+    def _drain(self) -> None:
+        """Relay and draw what the readers received since the last call, in stamp order.
+
+        A reader keeps its last ``viewer_qos`` depth (100) messages: a live view starved for
+        longer than that loses the oldest, as a slow client does.
+        """
+        batch = []
+        for topic, subs in self.readers.items():
+            tf = topic == tp.TF
+            for sub in subs:
+                take = sub.handle.take_message
+                while (taken := take(sub.msg_type, True)) is not None:
+                    raw = taken[0]
+                    batch.append((stamp_of(raw, tf), topic, raw))
+        if not batch:
+            return
+        batch.sort(key=_first)
+        newest = max((t for t, topic, _ in batch if topic in CLOCKS), default=0)
+        if newest > self.clock_ns:   # the plant's time, once per batch
+            self.clock_ns = newest
+            self.server.broadcast_time(newest)
+        for t, topic, raw in batch:
+            self._on_raw(topic, raw, t)
 
     def activate(self) -> None:
         if self.pub_course is not None:
@@ -226,15 +268,12 @@ class LiveNode(GraphNode):
     def _rviz(self) -> bool:
         return self.pub_scene is not None and self.pub_scene.get_subscription_count() > 0
 
-    def _on_raw(self, topic: str, raw: bytes) -> None:
+    def _on_raw(self, topic: str, raw: bytes, t: int) -> None:
+        """Relay and draw one message of ``topic`` stamped ``t`` [ns]."""
         if topic in LATCHED:
             if self._latest.get(topic) == raw:
                 return      # the other reader had it already
             self._latest[topic] = raw
-        t = stamp_of(raw, topic == tp.TF)
-        if topic in (tp.CLOCK, tp.STATE) and t > self.clock_ns:   # the plant's time
-            self.clock_ns = t
-            self.server.broadcast_time(t)
         channel = self.raw[topic]
         if channel.has_sinks():
             channel.log(raw, log_time=t)
@@ -279,7 +318,16 @@ class LiveNode(GraphNode):
 
     def destroy_node(self) -> None:
         self.server.stop()
+        self.reader_node.destroy_node()
         super().destroy_node()
+
+
+def _never(msg) -> None:   # the readers' node is in no executor
+    raise AssertionError('a reader of the live view was spun')
+
+
+def _first(item: tuple) -> int:
+    return item[0]
 
 
 def live_parameters(scenario: Scenario, mode: str, port: int = DEFAULT_PORT) -> dict[str, dict]:
