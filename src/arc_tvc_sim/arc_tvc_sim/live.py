@@ -28,13 +28,17 @@ from dataclasses import dataclass
 import foxglove
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.serialization import deserialize_message
 from visualization_msgs.msg import MarkerArray
 
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.convert import CdrReader, marker_array, prediction_of_cdr
+from arc_tvc_ros.convert import (
+    CdrReader,
+    marker_array,
+    path_reference_of_cdr,
+    prediction_of_cdr,
+)
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
@@ -251,8 +255,11 @@ class LiveNode(GraphNode):
                 while (taken := take(sub.msg_type, True)) is not None:
                     raw = taken[0]
                     batch.append((stamp_of(raw, tf), topic, raw))
-        if not batch:
-            return
+        if batch:
+            self.relay(batch)
+
+    def relay(self, batch: list[tuple[int, str, bytes]]) -> None:
+        """Relay and draw messages (stamp [ns], topic, payload), in stamp order."""
         batch.sort(key=_first)
         newest = max((t for t, topic, _ in batch if topic in CLOCKS), default=0)
         if newest > self.clock_ns:   # the plant's time, once per batch
@@ -287,15 +294,21 @@ class LiveNode(GraphNode):
                 msg = prediction_of_cdr(raw)
             elif topic in self.cdr:
                 msg = self.cdr[topic](raw)
-            else:
-                msg = deserialize_message(raw, self.classes[topic])
+            else:   # a path
+                msg = path_reference_of_cdr(raw, topic == tp.TRAJECTORY, 0.0)
+                if msg[0] is not None and msg[0].kind == 'undecodable':
+                    raise ValueError(msg[0])
         except Exception:   # noqa: BLE001  (a foreign, undecodable payload: relayed, not drawn)
             self.undecodable[topic] += 1
             self.get_logger().warn(f'{topic}: undecodable message, not drawn',
                                    throttle_duration_sec=5.0)
             return
-        outputs = (self.feed.prediction(*msg) if topic == tp.MPC_STATUS
-                   else self.feed.step(topic, msg, wanted))
+        if topic == tp.MPC_STATUS:
+            outputs = self.feed.prediction(*msg)
+        elif topic in self.cdr:
+            outputs = self.feed.step(topic, msg, wanted)
+        else:
+            outputs = self.feed.reference(topic, t, *msg)
         for key, payload in outputs:
             if self.scene.has_sinks(key):
                 self.scene.log(key, payload, t)

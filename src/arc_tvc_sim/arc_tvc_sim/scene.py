@@ -150,13 +150,7 @@ class SceneFeed:
             x, y = convert.path_points(msg.predicted_path)
             out += self.prediction(stamp, np.column_stack([x, y]))
         elif topic in (tp.PATH, tp.TRAJECTORY):
-            reason, path = convert.path_reference(msg, 0.0)
-            if reason is None:
-                self.path, self._tracking = path, scene.Tracking(path)
-                self.course = scene.course_entity(path, self.cones, stamp)
-                out.append((COURSE, self.course))
-            else:
-                self.skipped[topic] += 1
+            out += self.reference(topic, stamp, *convert.path_reference(msg, 0.0))
         elif topic == tp.WHEEL_COMMAND:
             out.append(('allocator', scene.allocator_series(
                 stamp * 1e-9, msg.delta_mz, msg.mz_achieved, msg.fx_demand, msg.fx_achieved,
@@ -165,6 +159,21 @@ class SceneFeed:
             out.append(('actuators', scene.actuator_series(
                 stamp * 1e-9, msg.delta_cmd, msg.gamma_cmd, msg.motor_torque, msg.roll)))
         return out
+
+    def reference(self, topic: str, stamp_ns: int, reason, path: ReferencePath | None
+                  ) -> list[tuple[str, object]]:
+        """The output of a reference path of ``topic`` stamped ``stamp_ns``: the course.
+
+        ``reason, path`` as :func:`arc_tvc_ros.convert.path_reference` returns them; :meth:`step`
+        of a path comes here, the live view calls it with the path read from the payload
+        (:func:`arc_tvc_ros.convert.path_reference_of_cdr`).
+        """
+        if reason is not None:
+            self.skipped[topic] += 1
+            return []
+        self.path, self._tracking = path, scene.Tracking(path)
+        self.course = scene.course_entity(path, self.cones, stamp_ns)
+        return [(COURSE, self.course)]
 
     def prediction(self, stamp_ns: int, xy: np.ndarray) -> list[tuple[str, object]]:
         """The output of an MPC prediction (positions (n, 2) [m]) stamped ``stamp_ns``.
