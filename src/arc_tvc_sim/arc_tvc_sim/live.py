@@ -259,14 +259,22 @@ class LiveNode(GraphNode):
             self.relay(batch)
 
     def relay(self, batch: list[tuple[int, str, bytes]]) -> None:
-        """Relay and draw messages (stamp [ns], topic, payload), in stamp order."""
+        """Relay and draw messages (stamp [ns], topic, payload), in stamp order.
+
+        Everything is drawn first and then logged in one burst, so that the server's threads,
+        woken by one message, find more of them queued: their wake-ups went from 715 to 515 a
+        second for the layout's 430 messages (docs/history/live-view.md).
+        """
         batch.sort(key=_first)
         newest = max((t for t, topic, _ in batch if topic in CLOCKS), default=0)
         if newest > self.clock_ns:   # the plant's time, once per batch
             self.clock_ns = newest
             self.server.broadcast_time(newest)
+        out: list[tuple] = []
         for t, topic, raw in batch:
-            self._on_raw(topic, raw, t)
+            self._on_raw(topic, raw, t, out)
+        for log, message, t in out:
+            log(message, log_time=t)
 
     def activate(self) -> None:
         if self.pub_course is not None:
@@ -275,15 +283,18 @@ class LiveNode(GraphNode):
     def _rviz(self) -> bool:
         return self.pub_scene is not None and self.pub_scene.get_subscription_count() > 0
 
-    def _on_raw(self, topic: str, raw: bytes, t: int) -> None:
-        """Relay and draw one message of ``topic`` stamped ``t`` [ns]."""
+    def _on_raw(self, topic: str, raw: bytes, t: int, out: list[tuple]) -> None:
+        """Draw one message of ``topic`` stamped ``t`` [ns]; append what to log to ``out``.
+
+        Each item is (a channel's log, the message, its log time).
+        """
         if topic in LATCHED:
             if self._latest.get(topic) == raw:
                 return      # the other reader had it already
             self._latest[topic] = raw
         channel = self.raw[topic]
         if channel.has_sinks():
-            channel.log(raw, log_time=t)
+            out.append((channel.log, raw, t))
         wanted = tuple(k for k in self.feed.outputs(topic, t)
                        if k == COURSE or self.scene.has_sinks(k)
                        or (k in (CAR, PREDICTION) and self.rviz))
@@ -311,7 +322,7 @@ class LiveNode(GraphNode):
             outputs = self.feed.reference(topic, t, *msg)
         for key, payload in outputs:
             if self.scene.has_sinks(key):
-                self.scene.log(key, payload, t)
+                out.append((self.scene.channels[key].log, self.scene.message(key, payload), t))
             if key in (CAR, PREDICTION) and self.rviz:
                 self.pub_scene.publish(marker_array([payload]))
             elif key == COURSE and self.pub_course is not None:

@@ -279,15 +279,17 @@ class SceneChannels:
     def has_sinks(self, key: str) -> bool:
         return self.channels[key].has_sinks()
 
+    def message(self, key: str, payload):
+        """One output of :meth:`SceneFeed.step` as its channel's message."""
+        if key in (CAR, PREDICTION, COURSE):
+            return scene_update(payload)
+        if key == TRANSFORMS:
+            return frame_transforms(*payload)
+        return series_cdr(key, payload)
+
     def log(self, key: str, payload, log_time: int) -> None:
         """Log one output of :meth:`SceneFeed.step` at ``log_time`` [ns]."""
-        channel = self.channels[key]
-        if key in (CAR, PREDICTION, COURSE):
-            channel.log(scene_update(payload), log_time=log_time)
-        elif key == TRANSFORMS:
-            channel.log(frame_transforms(*payload), log_time=log_time)
-        else:
-            channel.log(series_cdr(key, payload), log_time=log_time)
+        self.channels[key].log(self.message(key, payload), log_time=log_time)
 
 
 SCENE_FILE = 'scene.mcap'
