@@ -2,7 +2,8 @@
 
 A node beside the graph (docs/live.md). It listens to every topic of the graph
 (:data:`arc_tvc_ros.topics.TYPES`) with best-effort readers, relays each message as received
-(raw CDR, ``ros2msg`` schemas: what the recorder writes) on a Foxglove WebSocket server, and
+(raw CDR, ``ros2msg`` schemas: what the recorder writes; in batches, ``relay_hz`` times a
+second, rather than woken by each) on a Foxglove WebSocket server, and
 draws the scene (:class:`arc_tvc_sim.scene.SceneFeed`) on the scene channels
 (:data:`arc_tvc_sim.scene.CHANNELS`) and as rviz markers on ``viz/scene`` and ``viz/course``.
 Every message is logged at its stamp and the server's time is the newest ``/clock`` or state
@@ -65,9 +66,8 @@ DEFAULT_PORT = 8765
 COURSES = ('iso3888', 'none')
 RELAY_HZ = 25.0
 """Default rate of the relay [Hz of wall time]: a viewer's frame rate. Woken by each message
-(450 a second for the layout's channels), the live view spent more time being woken (the
-executor's dispatch, the kernel's thread switches, the server's) than on the messages
-(docs/history/live-view.md)."""
+(450 a second for the layout's channels), the executor's dispatch and the thread switches cost
+the live view about a third of its CPU (docs/history/live-view.md)."""
 
 
 @dataclass(frozen=True)
