@@ -263,7 +263,8 @@ class LiveNode(GraphNode):
 
         Everything is drawn first and then logged in one burst, so that the server's threads,
         woken by one message, find more of them queued: their wake-ups went from 715 to 515 a
-        second for the layout's 430 messages (docs/history/live-view.md).
+        second for the 350 messages a second that a client of the layout gets
+        (docs/history/live-view.md).
         """
         batch.sort(key=_first)
         newest = max((t for t, topic, _ in batch if topic in CLOCKS), default=0)
