@@ -2,7 +2,8 @@
 
 A node beside the graph (docs/live.md). It listens to every topic of the graph
 (:data:`arc_tvc_ros.topics.TYPES`) with best-effort readers, relays each message as received
-(raw CDR, ``ros2msg`` schemas: what the recorder writes) on a Foxglove WebSocket server, and
+(raw CDR, ``ros2msg`` schemas: what the recorder writes; in batches, ``relay_hz`` times a
+second, rather than woken by each) on a Foxglove WebSocket server, and
 draws the scene (:class:`arc_tvc_sim.scene.SceneFeed`) on the scene channels
 (:data:`arc_tvc_sim.scene.CHANNELS`) and as rviz markers on ``viz/scene`` and ``viz/course``.
 Every message is logged at its stamp and the server's time is the newest ``/clock`` or state
@@ -27,13 +28,18 @@ from dataclasses import dataclass
 
 import foxglove
 from rclpy.clock import Clock, ClockType
-from rclpy.serialization import deserialize_message
+from rclpy.node import Node
 from visualization_msgs.msg import MarkerArray
 
 from arc_tvc_core.config import ConfigError, require
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.convert import CdrReader, marker_array, prediction_of_cdr
+from arc_tvc_ros.convert import (
+    CdrReader,
+    marker_array,
+    path_reference_of_cdr,
+    prediction_of_cdr,
+)
 from arc_tvc_ros.lifecycle import GraphNode
 from arc_tvc_ros.params import NodeParams
 from arc_tvc_ros.params import describe as d
@@ -58,6 +64,10 @@ NAME = 'arc_tvc_live'
 HOST = '127.0.0.1'
 DEFAULT_PORT = 8765
 COURSES = ('iso3888', 'none')
+RELAY_HZ = 25.0
+"""Default rate of the relay [Hz of wall time]: a viewer's frame rate. Woken by each message
+(450 a second for the layout's channels), the executor's dispatch and the thread switches cost
+the live view about a third of its CPU (docs/history/live-view.md)."""
 
 
 @dataclass(frozen=True)
@@ -72,6 +82,9 @@ class LiveParams(NodeParams):
                         'simulated time]', SCENE_HZ)
     series_hz: float = d('rate of the plotted series [Hz of simulated time]',
                          LIVE_SERIES_HZ)
+    relay_hz: float = d('rate at which the readers are emptied and what they hold is relayed and '
+                        'drawn [Hz of wall time]: one wake-up per period, not one per message',
+                        RELAY_HZ)
     backlog: int = d('messages the server keeps per client; a client that falls behind loses '
                      'the oldest', 1024)
     markers: bool = d('publish the scene as rviz markers on viz/scene and viz/course', True)
@@ -83,7 +96,7 @@ class LiveParams(NodeParams):
         require(0 <= self.port <= 65535, 'port', 'must be in [0, 65535]')
         require(self.course in COURSES, 'course',
                 f'expected one of {list(COURSES)}, got {self.course!r}')
-        for name in ('scene_hz', 'series_hz'):
+        for name in ('scene_hz', 'series_hz', 'relay_hz'):
             require(0.0 < getattr(self, name) <= 1000.0, name, 'must be in (0, 1000] Hz')
         require(self.backlog >= 1, 'backlog', 'must be >= 1')
         require(0 <= self.nice <= 19, 'nice', 'must be in [0, 19]')
@@ -132,6 +145,8 @@ class _Listener(foxglove.ServerListener):
             return {topic for topic, n in self.subscribers.items() if n > 0}
 
 
+CLOCKS = (tp.CLOCK, tp.STATE)
+"""Topics whose stamps are the plant's time, the server's."""
 ALWAYS = (tp.PATH, tp.TRAJECTORY)
 """Topics the live view always hears: the path of the course and of e_y."""
 
@@ -163,6 +178,10 @@ class LiveNode(GraphNode):
         self.listener = _Listener()
         self.readers: dict[str, list] = {}
         """Topic -> its readers, only while a client or an rviz display needs the topic."""
+        self.reader_node = Node(f'{NAME}_readers', namespace=self.get_namespace(),
+                                use_global_arguments=False, start_parameter_services=False,
+                                enable_rosout=False)
+        """The readers' node, in no executor: :meth:`_drain` takes what they hold."""
         self._latest: dict[str, bytes] = {}
         self.undecodable: Counter = Counter()
         self.clock_ns = 0
@@ -186,7 +205,9 @@ class LiveNode(GraphNode):
             self.pub_course = self.create_lifecycle_publisher(MarkerArray, tp.VIZ_COURSE,
                                                               path_qos())
         self._follow()
-        self.create_timer(0.1, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(0.1, self._poll, clock=steady)
+        self.create_timer(1.0 / self.p.relay_hz, self._drain, clock=steady)
 
     def needed(self) -> set[str]:
         """The graph's topics someone needs now.
@@ -206,18 +227,55 @@ class LiveNode(GraphNode):
         """Subscribe to the topics needed, leave those no longer needed.
 
         Every reader is best effort (no writer waits for it); the latched path has a reliable,
-        transient-local one too, which gets what was published before it joined.
+        transient-local one too, which gets what was published before it joined. They belong to
+        :attr:`reader_node`, which no executor spins: :meth:`_drain` empties them.
         """
         needed = self.needed()
         for topic in set(self.readers) - needed:
             for sub in self.readers.pop(topic):
-                self.destroy_subscription(sub)
+                self.reader_node.destroy_subscription(sub)
         for topic in needed - set(self.readers):
             qos_list = [viewer_qos()] + ([path_qos()] if topic in LATCHED else [])
             self.readers[topic] = [
-                self.create_subscription(self.classes[topic], topic,
-                                         lambda raw, t=topic: self._on_raw(t, raw), qos,
-                                         raw=True) for qos in qos_list]
+                self.reader_node.create_subscription(
+                    self.classes[topic], self.resolve_topic_name(topic), _never, qos, raw=True)
+                for qos in qos_list]
+
+    def _drain(self) -> None:
+        """Relay and draw what the readers received since the last call, in stamp order.
+
+        A reader keeps its last ``viewer_qos`` depth (100) messages: a live view starved for
+        longer than that loses the oldest, as a slow client does.
+        """
+        batch = []
+        for topic, subs in self.readers.items():
+            tf = topic == tp.TF
+            for sub in subs:
+                take = sub.handle.take_message
+                while (taken := take(sub.msg_type, True)) is not None:
+                    raw = taken[0]
+                    batch.append((stamp_of(raw, tf), topic, raw))
+        if batch:
+            self.relay(batch)
+
+    def relay(self, batch: list[tuple[int, str, bytes]]) -> None:
+        """Relay and draw messages (stamp [ns], topic, payload), in stamp order.
+
+        Everything is drawn first and then logged in one burst, so that the server's threads,
+        woken by one message, find more of them queued: their wake-ups went from 715 to 515 a
+        second for the 350 messages a second that a client of the layout gets
+        (docs/history/live-view.md).
+        """
+        batch.sort(key=_first)
+        newest = max((t for t, topic, _ in batch if topic in CLOCKS), default=0)
+        if newest > self.clock_ns:   # the plant's time, once per batch
+            self.clock_ns = newest
+            self.server.broadcast_time(newest)
+        out: list[tuple] = []
+        for t, topic, raw in batch:
+            self._on_raw(topic, raw, t, out)
+        for log, message, t in out:
+            log(message, log_time=t)
 
     def activate(self) -> None:
         if self.pub_course is not None:
@@ -226,18 +284,18 @@ class LiveNode(GraphNode):
     def _rviz(self) -> bool:
         return self.pub_scene is not None and self.pub_scene.get_subscription_count() > 0
 
-    def _on_raw(self, topic: str, raw: bytes) -> None:
+    def _on_raw(self, topic: str, raw: bytes, t: int, out: list[tuple]) -> None:
+        """Draw one message of ``topic`` stamped ``t`` [ns]; append what to log to ``out``.
+
+        Each item is (a channel's log, the message, its log time).
+        """
         if topic in LATCHED:
             if self._latest.get(topic) == raw:
                 return      # the other reader had it already
             self._latest[topic] = raw
-        t = stamp_of(raw, topic == tp.TF)
-        if topic in (tp.CLOCK, tp.STATE) and t > self.clock_ns:   # the plant's time
-            self.clock_ns = t
-            self.server.broadcast_time(t)
         channel = self.raw[topic]
         if channel.has_sinks():
-            channel.log(raw, log_time=t)
+            out.append((channel.log, raw, t))
         wanted = tuple(k for k in self.feed.outputs(topic, t)
                        if k == COURSE or self.scene.has_sinks(k)
                        or (k in (CAR, PREDICTION) and self.rviz))
@@ -248,18 +306,24 @@ class LiveNode(GraphNode):
                 msg = prediction_of_cdr(raw)
             elif topic in self.cdr:
                 msg = self.cdr[topic](raw)
-            else:
-                msg = deserialize_message(raw, self.classes[topic])
+            else:   # a path
+                msg = path_reference_of_cdr(raw, topic == tp.TRAJECTORY, 0.0)
+                if msg[0] is not None and msg[0].kind == 'undecodable':
+                    raise ValueError(msg[0])
         except Exception:   # noqa: BLE001  (a foreign, undecodable payload: relayed, not drawn)
             self.undecodable[topic] += 1
             self.get_logger().warn(f'{topic}: undecodable message, not drawn',
                                    throttle_duration_sec=5.0)
             return
-        outputs = (self.feed.prediction(*msg) if topic == tp.MPC_STATUS
-                   else self.feed.step(topic, msg, wanted))
+        if topic == tp.MPC_STATUS:
+            outputs = self.feed.prediction(*msg)
+        elif topic in self.cdr:
+            outputs = self.feed.step(topic, msg, wanted)
+        else:
+            outputs = self.feed.reference(topic, t, *msg)
         for key, payload in outputs:
             if self.scene.has_sinks(key):
-                self.scene.log(key, payload, t)
+                out.append((self.scene.channels[key].log, self.scene.message(key, payload), t))
             if key in (CAR, PREDICTION) and self.rviz:
                 self.pub_scene.publish(marker_array([payload]))
             elif key == COURSE and self.pub_course is not None:
@@ -279,7 +343,16 @@ class LiveNode(GraphNode):
 
     def destroy_node(self) -> None:
         self.server.stop()
+        self.reader_node.destroy_node()
         super().destroy_node()
+
+
+def _never(msg) -> None:   # the readers' node is in no executor
+    raise AssertionError('a reader of the live view was spun')
+
+
+def _first(item: tuple) -> int:
+    return item[0]
 
 
 def live_parameters(scenario: Scenario, mode: str, port: int = DEFAULT_PORT) -> dict[str, dict]:
