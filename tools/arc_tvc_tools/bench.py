@@ -141,14 +141,16 @@ def closed_loop_step_times(config: str = 'afs_tvc_ac', scenario: str = 'dlc_140_
     dict
         ``mpc`` and ``allocator``: :func:`stats_ms` of the wall time (``mpc`` with
         ``fallbacks`` and ``schedule_misses``, the models linearized during the run);
-        ``mpc_cpu``, ``allocator_cpu``: of the CPU time; ``loop``: wall time [s] and
-        real-time factor of the run.
+        ``mpc_cpu``, ``allocator_cpu``: of the CPU time; ``mpc_qp``: of the wall time of the
+        bare QP in each MPC step (the solver's update and solve of the same problem, the
+        step's floor); ``loop``: wall time [s] and real-time factor of the run.
     """
     sc = load_scenario(scenario)
     stack = build_stack(sc, config, mpc_params=_mpc_params(solver=solver))
     cpu = {'mpc': [], 'allocator': []}
     for name, obj in (('mpc', stack.mpc), ('allocator', stack.allocator)):
         obj.step = _cpu_timed(obj.step, cpu[name])
+    qp = _time_qp(stack.mpc)
     result = run_closed_loop(sc, config, stack=stack)
     log = result.log
     ran = np.flatnonzero(np.isfinite(log['mpc_time']))
@@ -158,10 +160,44 @@ def closed_loop_step_times(config: str = 'afs_tvc_ac', scenario: str = 'dlc_140_
     mpc['period_ms'] = stack.mpc.params.Ts * 1e3
     mpc['max_pct_of_period'] = mpc['max_ms'] / mpc['period_ms'] * 100.0
     return {'mpc': mpc, 'allocator': stats_ms(log['alloc_time'][ran[skip]:]),
-            'mpc_cpu': stats_ms(cpu['mpc'][skip:]),
+            'mpc_cpu': stats_ms(cpu['mpc'][skip:]), 'mpc_qp': stats_ms(qp[skip:]),
             'allocator_cpu': stats_ms(cpu['allocator'][ran[skip]:]),
             'loop': {'wall_s': result.wall_time, 'sim_s': sc.duration,
                      'real_time_factor': sc.duration / result.wall_time}}
+
+
+def _time_qp(mpc) -> list[float]:
+    """Wall time [s] of the QP solver's update and solve calls, summed per ``mpc.step``.
+
+    Wraps the MPC's solver, and every solver it builds later (a reset builds a new one).
+    """
+    times: list[float] = []
+    acc = [0.0]
+
+    def timed(call):
+        def wrapper(*args, **kwargs):
+            t0 = time.perf_counter()
+            out = call(*args, **kwargs)
+            acc[0] += time.perf_counter() - t0
+            return out
+        return wrapper
+
+    def wrap(solver):
+        solver.update, solver.solve = timed(solver.update), timed(solver.solve)
+        return solver
+
+    make = mpc._new_solver
+    mpc._new_solver = lambda: wrap(make())
+    wrap(mpc._solver)
+    step = mpc.step
+
+    def stepped(*args, **kwargs):
+        acc[0] = 0.0
+        out = step(*args, **kwargs)
+        times.append(acc[0])
+        return out
+    mpc.step = stepped
+    return times
 
 
 def _cpu_timed(step, times: list[float]):
