@@ -196,6 +196,21 @@ arc_setup() {
   source "$ARC_ROOT/ros_ws/install/local_setup.bash"
   set -u
 
+  # The plant's and the MPC's numba kernels compiled ahead of time, so that the node processes
+  # run without numba (arc_tvc_core.aot); again when their source or the environment changes.
+  # A failed build leaves them on numba's JIT (the same results, slower start, more memory).
+  local aot_stamp
+  aot_stamp="$build_stamp $(cd "$ARC_ROOT" && _arc_hash src/arc_tvc_core/arc_tvc_core/aot.py \
+    tools/arc_tvc_tools/aot_build.py src/arc_tvc_plant/arc_tvc_plant/core/kernels.py \
+    src/arc_tvc_mpc/arc_tvc_mpc/core/ltv.py)"
+  if [ "$(cat "$ARC_ROOT/ros_ws/install/.arc_aot_stamp" 2>/dev/null)" != "$aot_stamp" ]; then
+    _arc_log 'compiling the plant and MPC kernels ahead of time (a minute)'
+    PYTHONPATH="$ARC_ROOT/tools${PYTHONPATH:+:$PYTHONPATH}" python -m arc_tvc_tools.aot_build \
+      >> "$ARC_ROOT/ros_ws/build.log" 2>&1 ||
+      _arc_log "warning: ahead-of-time kernel build failed (ros_ws/build.log); numba's JIT it is"
+    echo "$aot_stamp" > "$ARC_ROOT/ros_ws/install/.arc_aot_stamp"
+  fi
+
   # Keep discovery on this machine unless the user asks for the network.
   export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
   export ARC_ROS_MODE="$mode"

@@ -14,14 +14,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from arc_tvc_core.aot import kernel_decorator
 from arc_tvc_mpc.core.model import NX
 
-try:
-    import numba
-    _jit = numba.njit(cache=True)
-except ImportError:        # a controller without numba runs the same code, ~100x slower
-    def _jit(f):
-        return f
+
+def _numba_jit(**options):
+    try:
+        import numba  # only without a current ahead-of-time build of this file
+    except ImportError:     # a controller without numba runs the same code, ~100x slower
+        return lambda f: f
+    return numba.njit(cache=True, **options)
+
+
+# The ahead-of-time build of this file where it is current, else numba's JIT (arc_tvc_core.aot).
+kernel, AHEAD_OF_TIME = kernel_decorator(__file__, _numba_jit)
+_jit = kernel()
 
 NG = 5
 """Columns of G: delta_f, gamma_r, delta_mz, kappa, drift."""
@@ -397,3 +404,18 @@ def whiten(S_u: np.ndarray, sqrt_q: np.ndarray, H_in: np.ndarray, G_amp: np.ndar
                 acc += M[k, r] * UQ_sum[k, c]
             G_u[r, c] = 2.0 * acc
     return M, W, G_u, A_z
+
+
+_V, _M, _T, _I = 'float64[::1]', 'float64[:, ::1]', 'float64[:, :, ::1]', 'int64[::1]'
+AOT_SIGNATURES = {
+    'axle': f'UniTuple(float64, 2)(float64, float64, float64, {_V}, {_V}, float64)',
+    'continuous': f'void({_V}, float64, float64, float64, float64, float64, {_M}, {_M})',
+    'zoh': f'void({_M}, {_M}, float64, {_M}, {_M})',
+    'predict': f'Tuple(({_T}, {_T}, {_M}, {_T}))({_M}, {_M}, {_V}, {_V}, {_V}, float64, {_V}, '
+               f'float64, float64, {_V}, {_V}, {_V}, {_V}, float64, float64, {_I}, {_T}, int64)',
+    # UQ_sum: C or Fortran order, by configuration.
+    'whiten': f'UniTuple({_M}, 4)({_T}, {_V}, {_M}, {_M}, float64[:, :], {_M}, {_I}, {_I}, {_I}, '
+              f'{_I}, {_M}, int64)',
+}
+"""The functions Python calls, with their numba signatures: what :func:`arc_tvc_core.aot.build`
+compiles ahead of time."""

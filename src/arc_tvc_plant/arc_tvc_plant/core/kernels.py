@@ -9,10 +9,21 @@ Python-facing wrappers: :mod:`arc_tvc_plant.core.tire`, :mod:`arc_tvc_plant.core
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from arc_tvc_core.aot import kernel_decorator
 from arc_tvc_core.vehicle import G  # numba freezes it into the kernels at compile time
+
+
+def _numba_jit(**options):
+    import numba  # only without a current ahead-of-time build of this file
+
+    return numba.njit(cache=True, **options)
+
+
+kernel, AHEAD_OF_TIME = kernel_decorator(__file__, _numba_jit)
+"""``@kernel()``: the compiled function of the ahead-of-time build of this file, else numba's
+JIT (:mod:`arc_tvc_core.aot`)."""
 
 # Order of the packed tire vector read by mf61_forces (indices _K_<name> below): coefficients,
 # scaling factors and the digressive friction factor A_MU of the tire file.
@@ -76,12 +87,12 @@ V_RR = 0.5
 """Speed [m/s] over which rolling resistance fades in (tanh), so it never pushes backward."""
 
 
-@numba.njit(cache=True, inline='always')
+@kernel(inline='always')
 def _sgn(x: float) -> float:
     return 1.0 if x >= 0.0 else -1.0
 
 
-@numba.njit(cache=True)
+@kernel()
 def mf61_forces(p: np.ndarray, fz: float, kappa: float, tan_alpha: float, gamma: float,
                 mu: float) -> tuple[float, float, float]:
     """Steady-state MF 6.1 tire forces and aligning moment, combined slip, ISO signs.
@@ -214,18 +225,18 @@ def mf61_forces(p: np.ndarray, fz: float, kappa: float, tan_alpha: float, gamma:
     return fx, fy, mz
 
 
-@numba.njit(cache=True)
+@kernel()
 def _forces_flat(p, fz, kappa, tan_alpha, gamma, mu, fx, fy, mz):
     for i in range(fz.size):
         fx[i], fy[i], mz[i] = mf61_forces(p, fz[i], kappa[i], tan_alpha[i], gamma[i], mu[i])
 
 
-@numba.njit(cache=True, inline='always')
+@kernel(inline='always')
 def _clip(v: float, lo: float, hi: float) -> float:
     return min(max(v, lo), hi)
 
 
-@numba.njit(cache=True)
+@kernel()
 def evaluate(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
              env: np.ndarray, dx: np.ndarray, aux: np.ndarray) -> None:
     """Write the state derivative into ``dx`` (NX,) and per-wheel outputs into ``aux``.
@@ -379,7 +390,7 @@ R_MU, R_STEP_X, R_STEP_MU, R_SPLIT_X0, R_SPLIT_X1, R_MU_LEFT, R_MU_RIGHT = range
 N_ROAD = 7
 
 
-@numba.njit(cache=True)
+@kernel()
 def contact_mu(x: np.ndarray, P: np.ndarray, road: np.ndarray, line_x: np.ndarray,
                line_y: np.ndarray, mu: np.ndarray) -> None:
     """Road friction under each wheel's contact point, written into ``mu`` (4,).
@@ -403,7 +414,7 @@ def contact_mu(x: np.ndarray, P: np.ndarray, road: np.ndarray, line_x: np.ndarra
         mu[i] = m
 
 
-@numba.njit(cache=True)
+@kernel()
 def road_slopes(x: np.ndarray, grade_x: np.ndarray, grade: np.ndarray, bank_x: np.ndarray,
                 bank: np.ndarray, env: np.ndarray) -> None:
     """Road gradient under the CG of ``x`` into ``env[ENV_SLOPE_X]``, ``env[ENV_SLOPE_Y]``.
@@ -415,7 +426,7 @@ def road_slopes(x: np.ndarray, grade_x: np.ndarray, grade: np.ndarray, bank_x: n
     env[ENV_SLOPE_Y] = np.tan(np.interp(x[IX_X], bank_x, bank))
 
 
-@numba.njit(cache=True)
+@kernel()
 def deriv(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
           env: np.ndarray) -> np.ndarray:
     """State derivative dx/dt, shape (NX,)."""
@@ -425,7 +436,7 @@ def deriv(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.nd
     return dx
 
 
-@numba.njit(cache=True)
+@kernel()
 def rk4_step(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
              env: np.ndarray, dt: float) -> np.ndarray:
     """One classical Runge-Kutta 4 step of length ``dt`` [s] with ``u`` held; returns x(t+dt)."""
@@ -441,7 +452,7 @@ def rk4_step(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np
     return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
-@numba.njit(cache=True)
+@kernel()
 def simulate(x0: np.ndarray, U: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
              env: np.ndarray, dt: float) -> np.ndarray:
     """Integrate from ``x0`` with input U[k] held over step k; returns X, shape (n + 1, NX).
@@ -456,7 +467,7 @@ def simulate(x0: np.ndarray, U: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: n
     return X
 
 
-@numba.njit(cache=True)
+@kernel()
 def rk4_into(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np.ndarray,
              env: np.ndarray, dt: float, ws: np.ndarray, aux: np.ndarray) -> None:
     """:func:`rk4_step` in place (``x`` becomes x(t+dt)), without its temporary arrays.
@@ -481,3 +492,20 @@ def rk4_into(x: np.ndarray, u: np.ndarray, P: np.ndarray, TP: np.ndarray, mu: np
     for i in range(NX):
         x[i] = x[i] + c * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
+
+
+_V, _M = 'float64[::1]', 'float64[:, ::1]'
+_STATE = f'{_V}, {_V}, {_V}, {_M}, {_V}, {_V}'      # x, u, P, TP, mu, env
+AOT_SIGNATURES = {
+    'mf61_forces': f'UniTuple(float64, 3)({_V}, float64, float64, float64, float64, float64)',
+    '_forces_flat': f'void({", ".join([_V] * 9)})',
+    'evaluate': f'void({_STATE}, {_V}, {_M})',
+    'contact_mu': f'void({", ".join([_V] * 6)})',
+    'road_slopes': f'void({", ".join([_V] * 6)})',
+    'deriv': f'{_V}({_STATE})',
+    'rk4_step': f'{_V}({_STATE}, float64)',
+    'simulate': f'{_M}({_V}, {_M}, {_V}, {_M}, {_V}, {_V}, float64)',
+    'rk4_into': f'void({_STATE}, float64, {_M}, {_M})',
+}
+"""The functions Python calls, with their numba signatures: what :func:`arc_tvc_core.aot.build`
+compiles ahead of time (C-contiguous float64 arrays, as the plant allocates them)."""

@@ -17,10 +17,13 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from arc_tvc_core.aot import jit_twin
 from arc_tvc_mpc.core.speed import speed_law
-from arc_tvc_plant.core.kernels import IX_DELTA, IX_VX, IX_X, N_AUX, NX, rk4_into
+from arc_tvc_plant.core.kernels import IX_DELTA, IX_VX, IX_X, N_AUX, NX
 
 _speed_law = numba.njit(speed_law)
+# numba's dispatcher of the plant step (jitted code cannot call the ahead-of-time build).
+rk4_into = jit_twin('arc_tvc_plant.core.kernels').rk4_into
 
 # Layout of the drive vector: the speed controller and what the equal split needs.
 (D_KP, D_KI, D_AX_MAX, D_INTEGRAL_MAX, D_MASS, D_TS, D_TICKS_PER_MPC, D_RW) = range(8)
