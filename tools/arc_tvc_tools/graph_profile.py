@@ -70,8 +70,10 @@ def profile_lockstep(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_
     """One lockstep run with the recorder, every node under ``py-spy record``.
 
     Returns the start-up (every endpoint matched) and run wall times [s], the real-time factor,
-    and per node its peak RSS [MB], its CPU seconds over the run and per tick, and :func:`summarize` of its samples (``rate`` 0: no py-spy, the CPU
-    figures of an unperturbed run; ``nodes``: only those sampled, the others run free).
+    and per node its peak RSS [MB], its CPU seconds until then (``startup_cpu_s``), over the
+    run and per tick, and
+    :func:`summarize` of its samples (``rate`` 0: no py-spy, the CPU figures of an unperturbed
+    run; ``nodes``: only those sampled, the others run free).
     """
     spy = shutil.which('py-spy')
     if spy is None and rate:
@@ -83,6 +85,7 @@ def profile_lockstep(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_
         with Graph(params, tmp / 'run') as graph:
             startup = graph.wait_ready()
             procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}
+            startup_cpu = {n: sum(p.cpu_times()[:2]) for n, p in procs.items()}
             spies = {}
             for name, child in graph.children.items() if rate else ():
                 if nodes and name not in nodes:
@@ -110,7 +113,7 @@ def profile_lockstep(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_
             ticks = round(scenario.duration * params['arc_tvc_plant']['ros__parameters']
                           ['allocator_hz'])
             figures[name] = {'cpu_s': cpu[name], 'cpu_per_tick_ms': 1e3 * cpu[name] / ticks,
-                             'peak_rss_mb': peak[name],
+                             'peak_rss_mb': peak[name], 'startup_cpu_s': startup_cpu[name],
                              **summarize(stacks, top)}
     return {'scenario': scenario_name, 'config': config, 'startup_s': startup, 'wall_s': wall,
             'real_time_factor': scenario.duration / wall, 'nodes': figures}
