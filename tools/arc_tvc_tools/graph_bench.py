@@ -25,14 +25,20 @@ from arc_tvc_tools.live_client import LiveClient, live_url
 
 
 def lockstep_rtf(scenario_name: str, config: str, record: bool, reps: int = 3) -> dict:
-    """Wall time [s] (median of ``reps``, start-up excluded) and real-time factor in lockstep."""
+    """Wall time [s] (median of ``reps``, start-up excluded) and real-time factor in lockstep.
+
+    With the start-up, from starting the processes until every endpoint is matched
+    (``startup_s``, median) [s].
+    """
     sim = load_scenario(scenario_name).duration
     with tempfile.TemporaryDirectory() as tmp:
-        walls = [run_sil(scenario_name, config, 'lockstep', Path(tmp) / str(i), record,
-                         show=lambda _: None)['run_wall_s'] for i in range(reps)]
+        runs = [run_sil(scenario_name, config, 'lockstep', Path(tmp) / str(i), record,
+                        show=lambda _: None) for i in range(reps)]
+    walls = [r['run_wall_s'] for r in runs]
     wall = statistics.median(walls)
     return {'wall_s': wall, 'min_s': min(walls), 'max_s': max(walls), 'sim_s': sim,
-            'real_time_factor': sim / wall}
+            'real_time_factor': sim / wall,
+            'startup_s': statistics.median(r['startup_s'] for r in runs)}
 
 
 def realtime_figures(duration: float = 60.0, config: str = 'afs_tvc_ac',
