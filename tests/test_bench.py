@@ -42,6 +42,12 @@ def test_quick_benchmark_produces_every_figure_finite(tmp_path):
     assert {'1', '2', '3', 'all'} <= set(data['allocator']['tuned'])
     for key in ('recording', 'no_recording'):
         assert data['graph'][key]['real_time_factor'] > 0.0
+        assert data['graph'][key]['startup_s'] > 0.0
+    # The physical references beside the figures: a hop's floor, the bare QP inside the step.
+    floor = data['graph']['floor']
+    assert 0.0 < floor['round_trip_p50_ms'] <= floor['round_trip_p99_ms']
+    full = data['closed_loop_steps']['afs_tvc_ac@daqp']
+    assert 0.0 < full['mpc_qp']['p50_ms'] < full['mpc']['p50_ms']
     figures = dict(_numbers({k: v for k, v in data.items() if k != 'machine'}))
     assert len(figures) > 100
     assert all(math.isfinite(v) for v in figures.values()), [
