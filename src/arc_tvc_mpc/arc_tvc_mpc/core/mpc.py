@@ -17,9 +17,9 @@ import math
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
 
 from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, INPUTS
 from arc_tvc_core.limits import beta_max, beta_max_eq26, yaw_rate_max
@@ -38,6 +38,9 @@ from arc_tvc_mpc.core.model import (
 )
 from arc_tvc_mpc.core.params import MpcParams
 from arc_tvc_mpc.core.speed import SpeedController
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 _INF = 1e30
 
@@ -455,6 +458,10 @@ class LinearMpc:
 
     def _csc(self, data: np.ndarray, idx: tuple[np.ndarray, np.ndarray],
              shape: tuple[int, int]) -> sp.csc_matrix:
+        # Imported here: scipy.sparse costs a node 0.3 s and 20 MB, and only the OSQP backend
+        # and the analysis of a step's QP need it.
+        import scipy.sparse as sp
+
         rows, cols = idx
         indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=shape[1]))])
         return sp.csc_matrix((data, rows, indptr), shape=shape)
