@@ -471,10 +471,10 @@ def test_mz_bound_is_the_motor_envelope_or_the_friction_the_tires_have_left(vehi
     assert mz_bound(veh, u, 0.85, 0.0) == pytest.approx(2.0 * veh.track * torque / veh.r_w)
     # Cornering at 0.8 mu g: sqrt(1 - 0.8^2) = 0.6 of mu m g is left for F_x, lever track / 2.
     mu = 0.5
-    assert mz_bound(veh, u, mu, 0.8 * mu * G / u) == pytest.approx(
+    assert mz_bound(veh, u, mu, 0.8 * mu * G) == pytest.approx(
         0.5 * veh.track * mu * veh.m * G * 0.6)
     # At (and beyond) the friction limit the drive has no yaw moment left.
-    assert mz_bound(veh, u, mu, -1.2 * mu * G / u) == 0.0
+    assert mz_bound(veh, u, mu, -1.2 * mu * G) == 0.0
 
 
 @pytest.mark.parametrize('solver', SOLVERS)
@@ -502,8 +502,28 @@ def test_yaw_moment_stays_within_what_motors_and_tires_can_deliver(params, vehic
     assert np.all(mz <= motors * (1.0 + 1e-12))
     # Near the friction limit the bound drops below the moment held: it falls at the rate limit.
     r = 0.99 * mu * G / u
-    low = mz_bound(vehicle, u, mu, r)
+    low = mz_bound(vehicle, u, mu, u * r)      # meas(): a_y = u r, the steady state
     mz_low = run(mpc, r, 6, x0=30 * u * p.Ts)
     prev = np.concatenate([[mz[-1]], mz_low[:-1]])
     assert np.all(mz_low <= np.maximum(low, prev - du_max) * (1.0 + 1e-12))
     assert mz_low[-1] <= low * (1.0 + 1e-12) < mz[-1]
+
+
+def test_yaw_moment_bound_follows_the_measured_lateral_acceleration_not_r_u(params, vehicle):
+    # In a lane change's transient the yaw rate exceeds a_y / u (the sideslip turns back): the
+    # tires still carry only m a_y, so the moment the drive has left follows a_y.
+    u, mu = 140.0 / 3.6, 0.85
+    p = dataclasses.replace(params, mz_limit='envelope')
+    mpc = LinearMpc(p, vehicle, 'afs_tvc', straight(u))
+    r = 1.5 * mu * G / u
+    out = []
+    for k in range(40):
+        state = dataclasses.replace(meas(x=u * k * p.Ts, y=2.0, psi=0.0, vx=u, vy=0.0, r=r,
+                                         mu=mu), ay=0.3 * mu * G)
+        res = mpc.step(state)
+        assert res.solved
+        out.append(abs(res.delta_mz))
+    bound = mz_bound(vehicle, u, mu, 0.3 * mu * G)
+    assert bound > 0.9 * mz_bound(vehicle, u, mu, 0.0)
+    assert max(out) <= bound * (1.0 + 1e-12)
+    assert max(out) > 0.5 * bound      # not closed, as |r u| > mu g would have it

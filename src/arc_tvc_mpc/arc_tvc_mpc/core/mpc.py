@@ -140,15 +140,18 @@ def beta_bound(mode: str, mu: float, vx: float) -> float:
     raise ValueError(f'beta_bound: unknown mode {mode!r}')
 
 
-def mz_bound(vehicle: VehicleParams, u: float, mu: float, r: float) -> float:
+def mz_bound(vehicle: VehicleParams, u: float, mu: float, a_y: float) -> float:
     """Largest corrective yaw moment [N*m] the four motors and the tires can deliver now.
 
     The smaller of the motor envelope at the wheel speed ``u / r_w`` (four motors at
     ``+-T_lim``: ``2 track T_lim / r_w``, constant power above base speed) and the friction
-    the tires have left for longitudinal force at the steady lateral acceleration ``|r u|``:
-    with every tire at the same lateral utilization ``a = |r u| / (mu g)``, the longitudinal
-    forces sum to at most ``mu m g sqrt(1 - a^2)`` and their moment is at most
-    ``track / 2`` times that.
+    the tires have left for longitudinal force at the measured lateral acceleration ``a_y``:
+    the lateral tire forces sum to ``m a_y``; with every tire at the same lateral utilization
+    ``a = |a_y| / (mu g)`` the longitudinal forces sum to at most ``mu m g sqrt(1 - a^2)`` and
+    their moment is at most ``track / 2`` times that. The measured acceleration, not the
+    steady-state ``r u``: in the transients of a lane change ``|r u|`` overstates the lateral
+    force by up to a factor of two (the sideslip rate) and would close the bound while the
+    tires still have grip to give (docs/mpc.md).
 
     Parameters
     ----------
@@ -158,12 +161,12 @@ def mz_bound(vehicle: VehicleParams, u: float, mu: float, r: float) -> float:
         Longitudinal speed [m/s].
     mu : float
         Road friction coefficient (> 0).
-    r : float
-        Yaw rate [rad/s].
+    a_y : float
+        Measured lateral acceleration [m/s^2] (body frame, the inertial sensor's).
     """
     t_lim = motor_torque_limit(abs(u) / vehicle.r_w, vehicle.T_max, vehicle.omega_base)
     motor = 2.0 * vehicle.track * float(t_lim) / vehicle.r_w
-    a = min(abs(r * u) / (mu * G), 1.0)
+    a = min(abs(a_y) / (mu * G), 1.0)
     return min(motor, 0.5 * vehicle.track * mu * vehicle.m * G * math.sqrt(1.0 - a * a))
 
 
@@ -668,7 +671,7 @@ class LinearMpc:
         amp = (self._u_prev / self._u_max)[self._per_block]
         lim = np.ones(self.nu)              # amplitude bounds now, normalized by u_max
         if self._mz_k is not None:
-            lim[self._mz_k] = (mz_bound(self.vehicle, u, mu, state.r)
+            lim[self._mz_k] = (mz_bound(self.vehicle, u, mu, state.ay)
                                / self._u_max[self._mz_k])
         # A bound that falls faster than the rate limit can follow is met as fast as the rate
         # allows (the hard rows stay feasible).

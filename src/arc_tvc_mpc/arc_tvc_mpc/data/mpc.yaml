@@ -3,7 +3,7 @@
 Ts: 0.02                # s, control period
 Np: 150                 # steps, prediction horizon (3.0 s; docs/tuning.md)
 blocks: [1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30]   # steps per move block (Delta u constant); Nc = 120
-q_ey: 3.0               # 1/m^2, lateral error (docs/tuning.md)
+q_ey: 5.0               # 1/m^2, lateral error (docs/tuning.md)
 q_epsi: 3.0             # 1/rad^2, heading error
 r_du: [1.0, 0.3, 1.0]        # on (Delta u / (rate_max Ts))^2 per step
 r_u: [0.0, 0.01, 0.01]       # on (u / u_max)^2 per step (docs/tuning.md)
@@ -16,7 +16,7 @@ yaw_rate_margin: 1.3    # soft |r| <= yaw_rate_margin * mu g / u
 envelope_stride: 8      # slip and yaw-rate rows at every 8th predicted step
 envelope_start: 20      # first step of the slip and yaw-rate rows (k+20, k+28, ..., 0.4 s on)
 mz_rate_max: 40000.0    # N*m/s, corrective yaw moment rate
-mz_limit: constant      # |delta_mz| <= mz_max (envelope: motors at this speed, friction left)
+mz_limit: envelope      # |delta_mz| <= what motors and tires give now (a_y measured; constant: mz_max)
 u_min: 2.0              # m/s, floor of the model speed (A has 1/u)
 relin_speed_tol: 0.2    # m/s, switch models when the speed moved more than this; grid spacing
 schedule_margin: 5.0    # m/s, models precomputed for the reference speeds +- this (docs/mpc.md)
