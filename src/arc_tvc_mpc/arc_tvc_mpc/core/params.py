@@ -46,7 +46,7 @@ class MpcParams:
     Ts: float = 0.02
     Np: int = 150
     blocks: tuple[int, ...] = (1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30)
-    q_ey: float = 5.0
+    q_ey: float = 3.0
     q_epsi: float = 3.0
     r_du: tuple[float, float, float] = (1.0, 0.3, 1.0)
     r_u: tuple[float, float, float] = (0.0, 0.01, 0.01)

@@ -3,7 +3,7 @@
 Ts: 0.02                # s, control period
 Np: 150                 # steps, prediction horizon (3.0 s; docs/tuning.md)
 blocks: [1, 1, 2, 3, 5, 8, 10, 15, 20, 25, 30]   # steps per move block (Delta u constant); Nc = 120
-q_ey: 5.0               # 1/m^2, lateral error (docs/tuning.md)
+q_ey: 3.0               # 1/m^2, lateral error (docs/tuning.md)
 q_epsi: 3.0             # 1/rad^2, heading error
 r_du: [1.0, 0.3, 1.0]        # on (Delta u / (rate_max Ts))^2 per step
 r_u: [0.0, 0.01, 0.01]       # on (u / u_max)^2 per step (docs/tuning.md)
