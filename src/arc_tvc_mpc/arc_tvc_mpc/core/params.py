@@ -59,7 +59,7 @@ class MpcParams:
     envelope_stride: int = 8
     envelope_start: int = 20
     mz_rate_max: float = 40000.0
-    mz_limit: Literal['envelope', 'constant'] = 'constant'
+    mz_limit: Literal['envelope', 'constant'] = 'envelope'
     u_min: float = 2.0
     relin_speed_tol: float = 0.2
     schedule_margin: float = 5.0
