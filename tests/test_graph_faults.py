@@ -22,8 +22,10 @@ import pytest
 from test_graph_stack import DETERMINISTIC, short_scenario
 
 from arc_tvc_ros import topics as tp
+from arc_tvc_ros.convert import stamp_ns
 from arc_tvc_ros.qos import diagnostics_qos
 from arc_tvc_sim.bag import (
+    MPC_TOPICS,
     TRUNCATED_SUFFIX,
     compare_payloads,
     is_finished,
@@ -296,7 +298,10 @@ def test_a_recorder_hung_for_2_s_loses_nothing_the_writers_keep_it(tmp_path):
     """SIGSTOP of the recorder for 2 s of a realtime run: nothing is lost.
 
     The writers' histories (1000 samples, 10 s of a 100 Hz topic) hold what it missed, and it
-    records all of it once resumed.
+    records all of it once resumed: every step each node took (its /timing step counter) is
+    in the bag with its outputs. A controller that itself passes over states while the
+    resumed recorder takes its backlog (a realtime step skipped on a loaded machine, counted
+    in its /diagnostics as ``skipped_backlog``) leaves a gap the recorder did not make.
     """
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
@@ -306,7 +311,28 @@ def test_a_recorder_hung_for_2_s_loses_nothing_the_writers_keep_it(tmp_path):
     assert code == 0, err
     status = json.loads((out / 'status.json').read_text())
     assert status['status'] == 'completed'
-    assert status['data_gaps'] == {}
+    gaps = status['data_gaps']
+    assert not [key for key in gaps if key.startswith(tp.TIMING)], gaps
+    bag = out / 'bag'
+    steps = {}
+    for _, _, m in read_messages(bag, ['/timing']):
+        if stamp_ns(m.header) < 6 * 10 ** 9:     # the run's end: the last tick is not logged
+            steps.setdefault(m.node, []).append(stamp_ns(m.header))
+    recorded = {topic: {stamp_ns(m.header) for _, _, m in read_messages(bag, [f'/{topic}'])}
+                for topic in (tp.STATE, tp.TRUTH, tp.ODOM, tp.MPC_STATUS, tp.WHEEL_COMMAND)}
+    written = {tp.STATE: 'arc_tvc_plant', tp.TRUTH: 'arc_tvc_plant', tp.ODOM: 'arc_tvc_plant',
+               tp.MPC_STATUS: 'arc_tvc_mpc', tp.WHEEL_COMMAND: 'arc_tvc_allocator'}
+    diag = {node: {kv.key: kv.value for kv in statuses[-1].values}
+            for node, statuses in diagnostics_after(bag, 0).items()}
+    for topic, node in written.items():
+        # A wheel command that would have left past its age limit is not sent (counted).
+        withheld = int(diag[node].get('late_outputs', 0)) if topic == tp.WHEEL_COMMAND else 0
+        lost = sorted(set(steps[node]) - recorded[topic])
+        assert len(lost) <= withheld, f'{topic}: {len(lost)} steps of {node} not recorded'
+    assert gaps.keys() <= set(MPC_TOPICS), gaps
+    if gaps:
+        print(f'the MPC passed over {diag["arc_tvc_mpc"].get("skipped_backlog")} states: {gaps}')
+        assert 'skipped_backlog' in diag['arc_tvc_mpc']
     assert_no_process_left(out)
 
 
