@@ -1,4 +1,4 @@
-"""Where a lockstep tick's time goes: every node process sampled by py-spy during one run.
+"""Where a tick's time goes: every node process sampled by py-spy during one run.
 
 ``scripts/profile_graph`` prints, per node, its CPU time over the run (psutil), the share of
 py-spy's samples in which the process was busy, and the functions with the largest inclusive
@@ -64,10 +64,10 @@ def peak_rss_mb(pid: int) -> float:
     return float('nan')
 
 
-def profile_lockstep(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_ac',
-                     rate: int = 200, native: bool = False, top: int = 12,
-                     nodes: tuple[str, ...] = ()) -> dict:
-    """One lockstep run with the recorder, every node under ``py-spy record``.
+def profile_graph(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_ac',
+                  rate: int = 200, native: bool = False, top: int = 12,
+                  nodes: tuple[str, ...] = (), mode: str = 'lockstep') -> dict:
+    """One run with the recorder (``mode`` lockstep or realtime), every node under py-spy.
 
     Returns the start-up (every endpoint matched) and run wall times [s], the real-time factor,
     and per node its peak RSS [MB], its CPU seconds until then (``startup_cpu_s``), over the
@@ -81,7 +81,7 @@ def profile_lockstep(scenario_name: str = 'dlc_140_dry', config: str = 'afs_tvc_
     scenario = load_scenario(scenario_name)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        params = node_parameters(scenario, config, 'lockstep', tmp / 'run' / 'bag')
+        params = node_parameters(scenario, config, mode, tmp / 'run' / 'bag')
         with Graph(params, tmp / 'run') as graph:
             startup = graph.wait_ready()
             procs = {n: psutil.Process(c.proc.pid) for n, c in graph.children.items()}
