@@ -158,16 +158,21 @@ def environment_update(grade_x: Sequence[float], grade: Sequence[float],
         return Reason('wind.z', 'out_of_range', 'must be 0 (the wind is horizontal)')
     data: dict[str, Any] = {'wind': [float(wind[0]), float(wind[1])]}
     for name in ('grade', 'bank'):
-        if len(fields[name]) or len(fields[f'{name}_x']):
-            data[name] = {'x': [float(v) for v in fields[f'{name}_x']],
-                          'angle': [float(v) for v in fields[name]]}
+        x, angle = fields[f'{name}_x'], fields[name]
+        if not len(x) and not len(angle):
+            continue
+        # Sizes are the message's own rule (one kind); the profile's validation gives the rest.
+        if not len(angle):
+            return Reason(name, 'wrong_size', f'is empty while {name}_x has {len(x)} points')
+        if len(x) != len(angle):
+            return Reason(f'{name}_x', 'wrong_size',
+                          f'must have as many points as {name} ({len(angle)}), got {len(x)}')
+        data[name] = {'x': [float(v) for v in x], 'angle': [float(v) for v in angle]}
     try:
         return environment_from_mapping(data, 'environment')
     except ConfigError as exc:
         key = exc.key.removeprefix('environment.')
-        kind = ('wrong_size' if 'as many points' in exc.message or 'at least one' in exc.message
-                else 'out_of_range')
-        return Reason(_FIELDS.get(key, key), kind, exc.message)
+        return Reason(_FIELDS.get(key, key), 'out_of_range', exc.message)
 
 
 class EnvironmentUpdates:
