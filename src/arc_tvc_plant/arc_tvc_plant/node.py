@@ -47,7 +47,6 @@ class PlantNode(GraphNode):
                                                                      p.fallback_hold),
                               p.duration, p.lockstep, p.timeout, p.republish,
                               p.record_lead if p.lockstep else 0)
-        self.inputs = self.loop.inputs
         self.done = False
         self.failure = ''
         self.sent: dict[int, float] = {}
@@ -72,10 +71,10 @@ class PlantNode(GraphNode):
         # Lockstep: each command on its channel's ticks, else the run would depend on arrivals.
         # Realtime: a command older than stale_periods of its channel is never applied.
         self.checks = {topic: Input(mon, topic, COMMAND_FRAME,
-                                    round(self.inputs.periods[channel] * 1e9), self._now_ns,
-                                    round(self.inputs.periods[channel] * 1e9)
+                                    round(self.loop.inputs.periods[channel] * 1e9), self._now_ns,
+                                    round(self.loop.inputs.periods[channel] * 1e9)
                                     if p.lockstep else 0,
-                                    p.max_age_ns(self.inputs.periods[channel]))
+                                    p.max_age_ns(self.loop.inputs.periods[channel]))
                        for channel, topic in ((STEERING, topics.STEERING),
                                               (STEERING, topics.ACKERMANN),
                                               (CAMBER, topics.CAMBER),
@@ -93,7 +92,7 @@ class PlantNode(GraphNode):
             self.input(cls, topic,
                        lambda msg, t=topic, c=channel, f=value, r=check:
                        self._on_command(t, c, msg, f, r),
-                       deadline(self.inputs.periods[channel]),
+                       deadline(self.loop.inputs.periods[channel]),
                        required=topic in (topics.CAMBER, topics.WHEEL_COMMAND))
         self.environment = EnvironmentInput(self, self.loop, p.duration,
                                             lambda env: plant_of(p, env))
@@ -139,7 +138,7 @@ class PlantNode(GraphNode):
         if stamp is None:
             return
         received = self.checks[topic].wall
-        self.inputs.accept(channel, stamp, v, received)
+        self.loop.inputs.accept(channel, stamp, v, received)
         if channel == WHEEL_COMMAND and stamp in self.sent:
             # State-to-actuation latency: the state's publication to its wheel command's arrival.
             self.monitor.latency.add(received - self.sent.pop(stamp))
@@ -216,7 +215,7 @@ class PlantNode(GraphNode):
                                  f'{self.monitor.silent_inputs(silent)}')
                 return
             self.get_logger().info('every input live: the run starts')
-        u, stale = self.inputs.realtime_input(start)
+        u, stale = self.loop.inputs.realtime_input(start)
         for channel, (is_stale, age) in stale.items():
             self.monitor.set_stale(topics.CHANNELS[channel], is_stale, age)
         self._step(u, start)
