@@ -66,7 +66,6 @@ class MpcNode(GraphNode):
         self.held = [_CHANNEL[c] for c in OUTPUTS if c not in p.outputs]
         self.stepped_ns: int | None = None
         self.step_stamp = convert.to_stamp(0)
-        self._predicted = Path()
         self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix='path')
         self._job: Future | None = None
         self._pending: tuple[bytes, type] | None = None
@@ -202,8 +201,7 @@ class MpcNode(GraphNode):
             else:
                 pub.publish(convert.yaw_moment_message(result.delta_mz, result.fx_demand,
                                                        stamp))
-        self.pub_status.publish(convert.mpc_status_message(result, self.p.config, stamp,
-                                                           self._predicted))
+        self.pub_status.publish(convert.mpc_status_cdr(result, self.p.config, stamp))
         self.monitor.record(wall() - start, self.step_stamp)
 
 

@@ -34,7 +34,6 @@ from arc_tvc_core.validate import (
 )
 from arc_tvc_msgs.msg import (
     CamberCommand,
-    MpcStatus,
     SteeringCommand,
     Trajectory,
     TrajectoryPoint,
@@ -188,29 +187,90 @@ def torque_value(msg) -> np.ndarray:
     return np.array(msg.torque, dtype=float)
 
 
-def mpc_status_message(result, config: str, ns: int, path: Path) -> MpcStatus:
-    """``MpcStatus`` of an MPC step (``MpcResult``).
+def mpc_status_cdr(result, config: str, ns: int) -> bytes:
+    """The serialized ``MpcStatus`` of an MPC step (``MpcResult``), as rclpy would write it.
 
-    ``path`` is a ``nav_msgs/Path`` the caller keeps and that is refilled in place (building
-    its poses anew each step cost about 0.5 ms).
+    Little-endian XCDR1 in the layout of ``rclpy.serialization.serialize_message`` of the same
+    message, with zeros for padding (tests/test_mpc_status_cdr.py). Publishing a message object
+    makes rclpy convert its predicted path, five Python objects per pose, to C: 0.75 ms a step
+    for 100 poses (building and publishing) against 0.06 ms for writing these bytes.
     """
-    head = header(ns, STATE_FRAME)
-    if len(path.poses) != len(result.predicted_xy):
-        path.poses = [PoseStamped() for _ in result.predicted_xy]
-        for pose in path.poses:
-            pose.pose.orientation.w = 1.0
-    path.header = head
-    for pose, (x, y) in zip(path.poses, result.predicted_xy.tolist()):
-        pose.header = head
-        pose.pose.position.x = x
-        pose.pose.position.y = y
-    return MpcStatus(header=head, config=config, solver_status=result.status,
-                     solved=result.solved, fallback=result.fallback,
-                     iterations=result.iterations, solve_time=result.solve_time,
-                     slack=result.slack, beta_bound=result.beta_bound, e_y=result.e_y,
-                     e_psi=result.e_psi, predicted_path=path,
-                     predicted_beta=result.predicted[:, 2].tolist(),
-                     predicted_r=result.predicted[:, 3].tolist())
+    w = _CdrWriter()
+    w.header(ns, STATE_FRAME)
+    w.string(config)
+    w.string(result.status)
+    w.pack('??', bool(result.solved), bool(result.fallback), align=1)
+    w.pack('i', int(result.iterations), align=4)
+    w.pack('5d', result.solve_time, result.slack, result.beta_bound, result.e_y, result.e_psi,
+           align=8)
+    xy = np.asarray(result.predicted_xy, dtype=float).reshape(-1, 2)
+    w.header(ns, STATE_FRAME)                            # predicted_path.header
+    w.poses(ns, STATE_FRAME, xy)
+    w.doubles(result.predicted[:, 2])
+    w.doubles(result.predicted[:, 3])
+    return w.payload()
+
+
+class _CdrWriter:
+    """Little-endian XCDR1 as Fast DDS writes it.
+
+    Alignment is counted from the end of the 4-byte encapsulation header; the payload is padded
+    to 4 bytes, the padding counted in the header's options.
+    """
+
+    def __init__(self) -> None:
+        self.buf = bytearray(b'\x00\x01\x00\x00')
+
+    def align(self, size: int) -> None:
+        self.buf += bytes(-(len(self.buf) - 4) % size)
+
+    def pack(self, fmt: str, *values, align: int) -> None:
+        self.align(align)
+        self.buf += struct.pack(f'<{fmt}', *values)
+
+    def string(self, text: str) -> None:
+        data = text.encode()
+        self.pack('I', len(data) + 1, align=4)
+        self.buf += data + b'\x00'
+
+    def header(self, ns: int, frame: str) -> None:
+        sec, nanosec = divmod(ns, _NS)
+        self.pack('iI', sec, nanosec, align=4)
+        self.string(frame)
+
+    def doubles(self, values: np.ndarray) -> None:
+        self.pack('I', len(values), align=4)
+        self.align(8)               # Fast CDR aligns an empty sequence's elements too
+        self.buf += np.ascontiguousarray(values, dtype='<f8').tobytes()
+
+    def poses(self, ns: int, frame: str, xy: np.ndarray) -> None:
+        """A sequence of PoseStamped at ``xy`` (n, 2) [m], stamped alike, orientation identity.
+
+        After the first pose every pose starts at the same offset modulo 8, so poses 1..n-1
+        are one block of a fixed stride, written as a structured array.
+        """
+        self.pack('I', len(xy), align=4)
+        if not len(xy):
+            return
+        start = len(self.buf)
+        self.header(ns, frame)
+        prefix = bytes(self.buf[start:])
+        self.pack('7d', xy[0, 0], xy[0, 1], 0.0, 0.0, 0.0, 0.0, 1.0, align=8)
+        if len(xy) == 1:
+            return
+        pad = -len(prefix) % 8
+        rows = np.zeros(len(xy) - 1, np.dtype({
+            'names': ['prefix', 'pose'], 'formats': [f'V{len(prefix)}', ('<f8', 7)],
+            'offsets': [0, len(prefix) + pad], 'itemsize': len(prefix) + pad + 56}))
+        rows['prefix'] = prefix
+        rows['pose'][:, :2] = xy[1:]
+        rows['pose'][:, 6] = 1.0
+        self.buf += rows.tobytes()
+
+    def payload(self) -> bytes:
+        pad = -len(self.buf) % 4
+        self.buf[3] = pad
+        return bytes(self.buf + bytes(pad))
 
 
 def _aligned(offset: int, size: int) -> int:
