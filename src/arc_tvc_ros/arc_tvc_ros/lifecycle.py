@@ -19,6 +19,7 @@ as ``ros2 lifecycle set`` does.
 
 from __future__ import annotations
 
+import time
 import traceback
 from collections.abc import Callable
 
@@ -31,6 +32,8 @@ from arc_tvc_ros.params import read_parameters
 from arc_tvc_ros.topics import READY_LINE
 
 SUCCESS = TransitionCallbackReturn.SUCCESS
+MATCH_WAIT_S = 1.0
+"""How long [s] activation waits for peers discovered after the start gate to be matched."""
 
 
 class GraphNode(LifecycleNode):
@@ -166,6 +169,7 @@ class GraphNode(LifecycleNode):
 
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         result = super().on_activate(state)
+        self._await_matches()
         self.active = True
         try:
             self.activate()
@@ -174,6 +178,20 @@ class GraphNode(LifecycleNode):
             self.active = False
             return TransitionCallbackReturn.FAILURE
         return result
+
+    def _await_matches(self) -> None:
+        """Wait up to :data:`MATCH_WAIT_S` until the gate holds again, then warn what does not.
+
+        A peer discovered after the gate was satisfied (an outside listener our nodes learned
+        of late, graph.OUTSIDE_DISCOVERY_S) is matched before the node's first message.
+        """
+        if self.gate is None:
+            return
+        until = time.monotonic() + MATCH_WAIT_S
+        while (missing := self.gate.missing()) and time.monotonic() < until:
+            time.sleep(0.01)
+        if missing:
+            self.get_logger().warn(f'activated with {", ".join(missing)}')
 
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
         self.active = False

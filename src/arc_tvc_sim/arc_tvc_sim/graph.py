@@ -36,6 +36,7 @@ from arc_tvc_core.configs import check_config, torque_vectoring
 from arc_tvc_core.schedule import CAMBER, COMMANDS, STEERING, WHEEL_COMMAND, YAW_MOMENT
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
+from arc_tvc_ros.gate import UNKNOWN_NODE
 from arc_tvc_ros.runtime import dds_env
 from arc_tvc_ros.topics import DONE_LINE, PROGRESS_LINE, READY_LINE, WAITING_LINE
 from arc_tvc_sim.core.harness import reference_path, road_friction
@@ -297,6 +298,13 @@ class _Child:
 
 CLIENT_PREFIX = 'arc_tvc_graph_'
 """Name prefix of a run's lifecycle client node; its start time and pid follow."""
+OUTSIDE_DISCOVERY_S = 3.2
+"""With outside nodes on the domain, the run starts this long [s] after its last node was ready.
+
+Participants created at the same moment (a run's nodes) do not always learn of an older one
+until that one announces itself again, which Fast DDS does every 3 s by default (ours every
+0.25 s, arc_tvc_ros/data/fastdds.xml): an outside listener started before the run was matched
+only after the start in 9 of 45 runs without the wait (docs/sil.md, "Start-up")."""
 TWIN_GRACE = 10.0
 """A node bearing one of ours for this long [s], with no younger run to account for it, fails
 the run: a run that joined later fails by itself within seconds and its nodes go, though
@@ -361,6 +369,17 @@ class LifecycleClient:
                   and name.count('_') == 4 and name.split('_')[3].isdigit()]
         return (sum(start < mine for start in starts), sum(start >= mine for start in starts),
                 sorted(n for n in names if count[n] > 1))
+
+    def outside(self, names: list[str]) -> list[str]:
+        """Nodes on the domain but ``names``, runs' clients and our live view's readers."""
+        ours = set(names) | {f'{n}_readers' for n in names}
+        return sorted({name for name, _ in self._node.get_node_names_and_namespaces()
+                       if name not in ours and not name.startswith(CLIENT_PREFIX)
+                       and name != UNKNOWN_NODE})
+
+    def spin(self, seconds: float) -> None:
+        """Serve the client's discovery for ``seconds``."""
+        self._executor.spin_once(timeout_sec=seconds)
 
     def _wait(self, deadline: float, reason: str, node: str) -> None:
         self._check()
@@ -520,6 +539,13 @@ class Graph:
                     lacking = f' (waiting for: {child.waiting})' if child.waiting else ''
                     raise GraphError(f'{child.name} not ready within {timeout:g} s{lacking}',
                                      child.name, self._tail(child.name))
+        if self.lifecycle.outside(list(self.children)):
+            # Our nodes learn of an older outside listener at its next announcement at the
+            # latest; their activation then waits for it to be matched (GraphNode).
+            until = time.monotonic() + OUTSIDE_DISCOVERY_S
+            while time.monotonic() < until:
+                self._alive()
+                self.lifecycle.spin(0.05)
         return time.monotonic() - start
 
     def run(self, timeout: float = 3600.0) -> float:

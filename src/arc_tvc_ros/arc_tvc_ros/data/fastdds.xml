@@ -24,6 +24,16 @@
           <transport_id>udp_loopback</transport_id>
         </userTransports>
         <builtin>
+          <!-- A participant announces itself every 0.25 s, not every 3 s (Fast DDS's default):
+               participants created at the same moment (the nodes of a run) do not always
+               learn of an older one until its next announcement, which held a run's start-up
+               up to 3.5 s (docs/sil.md, "DDS transport"). -->
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>250000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>
