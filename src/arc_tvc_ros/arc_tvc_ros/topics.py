@@ -75,6 +75,15 @@ PROGRESS_LINE = 'arc_tvc: progress'
 DONE_LINE = 'arc_tvc: done'
 """Printed on stdout by the plant (or replay) when the run is over (or failed: then the
 reason follows on the same line)."""
+DISCOVERY_WAIT_S = 3.2
+"""How long [s] after its nodes joined the domain a run starts at the earliest (the default of
+``arc_tvc_sim.graph.Graph(discovery_wait=...)`` and ``run_sil --discovery-wait``).
+
+Participants created at the same moment (a run's nodes) learn of an older one only when that
+one announces itself again, which Fast DDS does every 3 s by default (ours every 0.25 s,
+arc_tvc_ros/data/fastdds.xml): without the wait an outside listener started before the run was
+matched only after the start in 9 of 45 runs, and a check of the domain for outside nodes by
+the graph's own client, created with the nodes, missed them as well (docs/sil.md, "Start-up")."""
 LIVE_LINE = 'arc_tvc: live'
 """Printed on stdout by the live view with its WebSocket address once it serves."""
 

@@ -36,9 +36,14 @@ from arc_tvc_core.configs import check_config, torque_vectoring
 from arc_tvc_core.schedule import CAMBER, COMMANDS, STEERING, WHEEL_COMMAND, YAW_MOMENT
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
-from arc_tvc_ros.gate import UNKNOWN_NODE
 from arc_tvc_ros.runtime import dds_env
-from arc_tvc_ros.topics import DONE_LINE, PROGRESS_LINE, READY_LINE, WAITING_LINE
+from arc_tvc_ros.topics import (
+    DISCOVERY_WAIT_S,
+    DONE_LINE,
+    PROGRESS_LINE,
+    READY_LINE,
+    WAITING_LINE,
+)
 from arc_tvc_sim.core.harness import reference_path, road_friction
 from arc_tvc_sim.core.scenario import Scenario
 
@@ -298,13 +303,6 @@ class _Child:
 
 CLIENT_PREFIX = 'arc_tvc_graph_'
 """Name prefix of a run's lifecycle client node; its start time and pid follow."""
-OUTSIDE_DISCOVERY_S = 3.2
-"""With outside nodes on the domain, the run starts this long [s] after its last node was ready.
-
-Participants created at the same moment (a run's nodes) do not always learn of an older one
-until that one announces itself again, which Fast DDS does every 3 s by default (ours every
-0.25 s, arc_tvc_ros/data/fastdds.xml): an outside listener started before the run was matched
-only after the start in 9 of 45 runs without the wait (docs/sil.md, "Start-up")."""
 TWIN_GRACE = 10.0
 """A node bearing one of ours for this long [s], with no younger run to account for it, fails
 the run: a run that joined later fails by itself within seconds and its nodes go, though
@@ -370,15 +368,8 @@ class LifecycleClient:
         return (sum(start < mine for start in starts), sum(start >= mine for start in starts),
                 sorted(n for n in names if count[n] > 1))
 
-    def outside(self, names: list[str]) -> list[str]:
-        """Nodes on the domain but ``names``, runs' clients and our live view's readers."""
-        ours = set(names) | {f'{n}_readers' for n in names}
-        return sorted({name for name, _ in self._node.get_node_names_and_namespaces()
-                       if name not in ours and not name.startswith(CLIENT_PREFIX)
-                       and name != UNKNOWN_NODE})
-
     def spin(self, seconds: float) -> None:
-        """Serve the client's discovery for ``seconds``."""
+        """Run the client's callbacks for up to ``seconds``."""
         self._executor.spin_once(timeout_sec=seconds)
 
     def _wait(self, deadline: float, reason: str, node: str) -> None:
@@ -408,13 +399,20 @@ class Graph:
         Called with the completed fraction reported by the plant.
     env : dict, optional
         Environment variables of the processes on top of ours (e.g. ``ROS_DOMAIN_ID``).
+    discovery_wait : float
+        The run starts no earlier than this [s] after the nodes joined the domain (their
+        lifecycle services answered), so that listeners that were there before are matched
+        (:data:`arc_tvc_ros.topics.DISCOVERY_WAIT_S`); 0: as soon as every endpoint is matched.
     """
 
     def __init__(self, params: dict[str, dict], out_dir: Path,
                  extra_args: dict[str, list[str]] | None = None,
                  progress: Callable[[float], None] | None = None,
-                 env: dict[str, str] | None = None) -> None:
+                 env: dict[str, str] | None = None,
+                 discovery_wait: float = DISCOVERY_WAIT_S) -> None:
         self.params = params
+        self.discovery_wait = discovery_wait
+        self._joined = 0.0
         self.out_dir = Path(out_dir)
         self.extra_args = extra_args or {}
         self.progress = progress
@@ -532,6 +530,7 @@ class Graph:
                 # its nodes on a loaded machine: name the shared domain if it is that.
                 self._shared_domain(name)
                 raise
+        self._joined = time.monotonic()     # every node's participant is on the domain
         for child in self.children.values():
             while not child.ready.wait(0.05):
                 self._alive()
@@ -539,13 +538,6 @@ class Graph:
                     lacking = f' (waiting for: {child.waiting})' if child.waiting else ''
                     raise GraphError(f'{child.name} not ready within {timeout:g} s{lacking}',
                                      child.name, self._tail(child.name))
-        if self.lifecycle.outside(list(self.children)):
-            # Our nodes learn of an older outside listener at its next announcement at the
-            # latest; their activation then waits for it to be matched (GraphNode).
-            until = time.monotonic() + OUTSIDE_DISCOVERY_S
-            while time.monotonic() < until:
-                self._alive()
-                self.lifecycle.spin(0.05)
         return time.monotonic() - start
 
     def run(self, timeout: float = 3600.0) -> float:
@@ -556,6 +548,11 @@ class Graph:
         end of the run, if sooner) in realtime.
         """
         plant = next(self.children[n] for n in DRIVERS if n in self.children)
+        # Every participant on the domain has announced itself since our nodes joined it; each
+        # node's activation waits for the peers so found to match (GraphNode._await_matches).
+        while time.monotonic() < self._joined + self.discovery_wait:
+            self._alive()
+            self.lifecycle.spin(0.05)
         self._alone(now_or_never=True)    # nothing runs before this
         order = sorted(self.children, key=lambda n: (n in DRIVERS, n != 'arc_tvc_recorder'))
         for name in order:   # the recorder first, the driver last

@@ -14,6 +14,7 @@ from pathlib import Path
 from arc_tvc_core.configs import check_config
 from arc_tvc_core.vehicle import load_vehicle
 from arc_tvc_ros import topics as tp
+from arc_tvc_ros.topics import DISCOVERY_WAIT_S
 from arc_tvc_sim.bag import (
     LOG_TOPICS,
     Recording,
@@ -149,8 +150,11 @@ def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: b
             timeout: float = 10.0, show: Callable[[str], None] = print,
             env: dict[str, str] | None = None, external: tuple[str, ...] = (),
             path_topic: bool = False, ready_timeout: float = 60.0,
-            live: int | None = None) -> dict:
+            live: int | None = None, discovery_wait: float = DISCOVERY_WAIT_S) -> dict:
     """Run the graph once; return timings (and the KPIs when recording).
+
+    The run starts ``discovery_wait`` [s] after the nodes joined the domain at the earliest
+    (:class:`~arc_tvc_sim.graph.Graph`): a listener started before them is matched first.
 
     With ``live`` (a port) the live view runs beside the graph (:mod:`arc_tvc_sim.live`).
 
@@ -193,7 +197,8 @@ def run_sil(scenario_name: str, config: str, mode: str, out_dir: Path, record: b
             show(f'waiting up to {ready_timeout:g} s for your publishers on '
                  + ', '.join(outside))
         out, failure, report_error = _run_and_report(scenario, params, out_dir, record, bag,
-                                                     env, progress, show, ready_timeout)
+                                                     env, progress, show, ready_timeout,
+                                                     discovery_wait)
     except KeyboardInterrupt as exc:
         mark_run(out_dir, 'interrupted', str(exc) or 'SIGINT')
         raise
@@ -227,7 +232,7 @@ def _one_line(exc: BaseException) -> str:
 def _run_and_report(scenario: Scenario, params: dict, out_dir: Path, record: bool,
                     bag: Path | None, env: dict[str, str] | None,
                     progress: Callable[[float], None], show: Callable[[str], None],
-                    ready_timeout: float = 60.0
+                    ready_timeout: float = 60.0, discovery_wait: float = DISCOVERY_WAIT_S
                     ) -> tuple[dict, GraphError | None, Exception | None]:
     """Run the graph, then report its bag (when recording).
 
@@ -236,9 +241,12 @@ def _run_and_report(scenario: Scenario, params: dict, out_dir: Path, record: boo
     ready = run = 0.0
     failure: GraphError | None = None
     try:
-        with Graph(params, out_dir, progress=progress, env=env) as graph:
+        with Graph(params, out_dir, progress=progress, env=env,
+                   discovery_wait=discovery_wait) as graph:
             ready = graph.wait_ready(ready_timeout)
-            show(f'graph ready: every endpoint matched after {ready:.2f} s')
+            show(f'graph ready: every endpoint matched after {ready:.2f} s'
+                 + (f'; the run starts {discovery_wait:g} s after the nodes joined the domain'
+                    if discovery_wait else ''))
             run = graph.run()
     except GraphError as exc:
         failure = exc
