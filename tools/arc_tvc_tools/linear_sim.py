@@ -38,6 +38,8 @@ class LinearBicycle:
         A_d, B_d = discretize(A[2:, 2:], B[2:], dt)
         self._A = A_d
         self._B = B_d
+        self._A_c, self._B_c = A[2:, 2:], B[2:]
+        self._inputs = np.zeros(3)      # [delta_f, gamma_r, delta_mz] held since the last advance
         self.u = u
         self.mu = mu
         self.omega = np.full(4, u / vehicle.r_w)
@@ -47,14 +49,22 @@ class LinearBicycle:
         self.lat = np.zeros(2)   # [beta, r]
 
     def state(self) -> Measurement:
-        """The measurement the MPC gets (steady-state accelerations, actuators not modelled)."""
+        """The measurement the MPC gets.
+
+        The model's lateral acceleration ``u (beta' + r)``; road-wheel angle and camber as
+        commanded (actuators without lag).
+        """
         r = float(self.lat[1])
+        beta_dot = float(self._A_c[0] @ self.lat + self._B_c[0] @ self._inputs)
         return Measurement(t=self.t, x=self.x, y=self.y, psi=self.psi, vx=self.u,
-                           vy=self.u * math.tan(self.lat[0]), r=r, ax=0.0, ay=self.u * r,
-                           omega=self.omega, delta_f=0.0, gamma_r=0.0, mu_estimate=self.mu)
+                           vy=self.u * math.tan(self.lat[0]), r=r, ax=0.0,
+                           ay=self.u * (beta_dot + r), omega=self.omega,
+                           delta_f=float(self._inputs[0]), gamma_r=float(self._inputs[1]),
+                           mu_estimate=self.mu)
 
     def advance(self, inputs: np.ndarray, duration: float) -> None:
         """Hold ``inputs`` = [delta_f, gamma_r, delta_mz] for ``duration`` [s]."""
+        self._inputs = np.array(inputs, dtype=float)
         for _ in range(round(duration / self.dt)):
             beta0, r0 = self.lat
             self.lat = self._A @ self.lat + self._B @ inputs

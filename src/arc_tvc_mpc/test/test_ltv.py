@@ -12,7 +12,7 @@ from arc_tvc_core.configs import CONFIGS
 from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.path import dlc_path
 from arc_tvc_mpc.core import ltv
-from arc_tvc_mpc.core.model import discretize
+from arc_tvc_mpc.core.model import continuous_model, discretize
 from arc_tvc_mpc.core.mpc import LinearMpc
 from arc_tvc_tools.linear_sim import LinearBicycle
 
@@ -144,3 +144,62 @@ def test_ltv_runs_are_deterministic_and_reset_restarts_them(ltv_params, vehicle)
     np.testing.assert_array_equal(run(mpc), first)
     np.testing.assert_array_equal(run(LinearMpc(ltv_params, vehicle, 'afs_tvc_ac', path)),
                                   first)
+
+
+def _measured(t, beta, r, delta, gamma, ay, u=30.0):
+    return Measurement(t=t, x=20.0, y=0.0, psi=0.0, vx=u, vy=u * math.tan(beta), r=r, ax=0.0,
+                       ay=ay, omega=np.full(4, 92.0), delta_f=delta, gamma_r=gamma,
+                       mu_estimate=0.85)
+
+
+def test_disturbance_is_the_force_and_moment_the_eq9_model_misses(ltv_params, vehicle):
+    # A car whose lateral acceleration and yaw acceleration exceed what eq. 9 gives at its
+    # measured slips by a known side force and yaw moment: the estimate is those two, and a
+    # measurement that is not one period after the last keeps the yaw moment.
+    p, v = ltv_params, vehicle
+    fit = p.tire_slope
+    u, beta, r, delta, gamma = 30.0, -0.02, 0.3, 0.05, 0.01
+    dF, dM = -1234.0, 567.0
+    F_f, _ = ltv.axle_force(np.array(beta + v.a * r / u - delta), 0.85 * p.front_capacity,
+                            v.C_f, fit.front_num, fit.front_den, fit.x_max)
+    F_r, _ = ltv.axle_force(np.array(beta - v.b * r / u), 0.85, v.C_r, fit.rear_num,
+                            fit.rear_den, fit.x_max)
+    F_g = v.camber_force_gain * gamma
+    ay = (float(F_f) + float(F_r) + F_g + dF) / v.m
+    r_dot = (v.a * float(F_f) - v.b * float(F_r) - v.b * F_g + dM) / v.I_z
+    mpc = LinearMpc(p, v, 'afs_ac', dlc_path(speed=u))
+    mpc.disturbance(_measured(1.0, beta, r - r_dot * p.Ts, delta, gamma, ay))
+    d = mpc.disturbance(_measured(1.0 + p.Ts, beta, r, delta, gamma, ay))
+    np.testing.assert_allclose(d, [dF, dM], rtol=1e-9, atol=1e-6)
+    # Two periods later, yaw rate unchanged (differenced it would give r' = 0), 1 m/s^2 more.
+    d = mpc.disturbance(_measured(1.0 + 3 * p.Ts, beta, r, delta, gamma, ay + 1.0))
+    np.testing.assert_allclose(d, [dF + v.m, dM], rtol=1e-9, atol=1e-6)
+
+
+def test_a_constant_disturbance_moves_the_prediction_as_rolling_the_model_with_it(ltv_params,
+                                                                                  vehicle):
+    # roll_drift from zero is the response of the per-step model to a constant input, and
+    # the side force enters as a force at the CG: its yaw-moment part is zero.
+    rng = np.random.default_rng(5)
+    mpc = LinearMpc(ltv_params, vehicle, 'afs', dlc_path(speed=30.0))
+    Np = ltv_params.Np
+    Phi = np.ascontiguousarray(np.eye(4) + rng.normal(0, 0.01, (Np, 4, 4)))
+    g = np.ascontiguousarray(rng.normal(size=(Np, 4)))
+    x, out = np.zeros(4), []
+    for i in range(Np):
+        x = Phi[i] @ x + g[i]
+        out.append(x)
+    np.testing.assert_allclose(ltv.roll_drift(Phi, g), np.array(out).T, rtol=1e-12)
+    # Straight ahead the model is Table 1's: the response to 1 kN at the CG and 500 N*m is
+    # the exact zero-order hold of beta' = F / (m u), r' = M / I_z on it.
+    mpc.reset()
+    res = mpc.step(_measured(0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+    assert res.solved
+    resp = mpc._disturbance_response(mpc._lin, np.array([1000.0, 500.0]))
+    A, _, _ = continuous_model(vehicle, 30.0)
+    g = np.array([0.0, 0.0, 1000.0 / (vehicle.m * 30.0), 500.0 / vehicle.I_z])
+    A_d, G_d = discretize(A, g[:, None], ltv_params.Ts)
+    x = np.zeros(4)
+    for i in range(Np):
+        x = A_d @ x + G_d[:, 0]
+        np.testing.assert_allclose(resp[:, i], x, rtol=1e-5, atol=1e-9 * np.abs(x).max())

@@ -276,6 +276,27 @@ def predict(xb: np.ndarray, ub: np.ndarray, x0: np.ndarray, u_prev: np.ndarray,
     return Phi, Gam, free, S
 
 
+@_jit
+def roll_drift(Phi: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """States (4, Np) at k+1..k+Np of ``x(k+i+1) = Phi_i x(k+i) + g_i`` from ``x(k) = 0``.
+
+    Phi (Np, 4, 4) the per-step transition, g (Np, 4) a per-step input of the states.
+    """
+    Np = Phi.shape[0]
+    out = np.empty((NX, Np))
+    x = np.zeros(NX)
+    xn = np.empty(NX)
+    for i in range(Np):
+        for r in range(NX):
+            acc = g[i, r]
+            for c in range(NX):
+                acc += Phi[i, r, c] * x[c]
+            xn[r] = acc
+        x[:] = xn
+        out[:, i] = x
+    return out
+
+
 def vehicle_vector(vehicle) -> np.ndarray:
     """The ``veh`` argument of :func:`predict` from VehicleParams (Table 1)."""
     return np.array([vehicle.m, vehicle.I_z, vehicle.a, vehicle.b, vehicle.C_f, vehicle.C_r,
@@ -413,6 +434,7 @@ AOT_SIGNATURES = {
     'zoh': f'void({_M}, {_M}, float64, {_M}, {_M})',
     'predict': f'Tuple(({_T}, {_T}, {_M}, {_T}))({_M}, {_M}, {_V}, {_V}, {_V}, float64, {_V}, '
                f'float64, float64, {_V}, {_V}, {_V}, {_V}, float64, float64, {_I}, {_T}, int64)',
+    'roll_drift': f'{_M}({_T}, {_M})',
     # UQ_sum: C or Fortran order, by configuration.
     'whiten': f'UniTuple({_M}, 4)({_T}, {_V}, {_M}, {_M}, float64[:, :], {_M}, {_I}, {_I}, {_I}, '
               f'{_I}, {_M}, int64)',

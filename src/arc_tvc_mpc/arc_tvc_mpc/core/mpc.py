@@ -21,14 +21,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, INPUTS
+from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, GAMMA_R, INPUTS
 from arc_tvc_core.limits import beta_max, beta_max_eq26, yaw_rate_max
 from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.path import ReferencePath
 from arc_tvc_core.qp import DaqpQp, OsqpQp, QpSolution
 from arc_tvc_core.vehicle import G, VehicleParams, motor_torque_limit
+from arc_tvc_mpc.core.ltv import axle as ltv_axle
 from arc_tvc_mpc.core.ltv import predict as ltv_predict
-from arc_tvc_mpc.core.ltv import vehicle_vector, whiten
+from arc_tvc_mpc.core.ltv import roll_drift, vehicle_vector, whiten
 from arc_tvc_mpc.core.model import (
     NX,
     blocking_matrix,
@@ -36,7 +37,7 @@ from arc_tvc_mpc.core.model import (
     discretize,
     state_prediction,
 )
-from arc_tvc_mpc.core.params import MpcParams
+from arc_tvc_mpc.core.params import EARLY_ENVELOPES, MpcParams
 from arc_tvc_mpc.core.speed import SpeedController
 
 if TYPE_CHECKING:
@@ -252,11 +253,23 @@ class LinearMpc:
         # angle and yaw rate from k+envelope_start on (a constraint window: the first steps are
         # fixed by the measured state and the model lacks the steer lag there, docs/tuning.md),
         # sideslip at k+stride, k+2 stride, ...
-        self._env_steps = [np.arange(p.envelope_start - 1, p.Np, p.envelope_stride)] * 3 + [
-            np.arange(p.beta_stride - 1, p.Np, p.beta_stride)]
+        # Optional early rows (k+1, k+1+early_stride, ... before envelope_start) of some of
+        # the first three, each with its own, softer slack: a violation the measured state makes
+        # unavoidable there then does not relax the rows from envelope_start on.
+        main = np.arange(p.envelope_start - 1, p.Np, p.envelope_stride)
+        early = np.arange(0, p.envelope_start - 1, p.early_stride)
+        kinds = [0, 1, 2] + ([EARLY_ENVELOPES.index(e) for e in p.early_envelope]
+                             if early.size else []) + [3]
+        self._env_kind = np.array(kinds)
+        self._env_steps = ([main] * 3 + [early] * (len(kinds) - 4)
+                           + [np.arange(p.beta_stride - 1, p.Np, p.beta_stride)])
         self._ns = ns = len(self._env_steps)
+        l1 = np.where(np.arange(ns) - 3 >= 0, p.early_slack_l1, p.slack_l1)
+        l2 = np.where(np.arange(ns) - 3 >= 0, p.early_slack_l2, p.slack_l2)
+        l1[-1], l2[-1] = p.slack_l1, p.slack_l2
+        self._slack_l1, self._slack_l2 = l1, l2
         self._c_u = np.zeros((ns, nu))          # envelope outputs on the inputs: -delta_f in
-        self._c_u[0, 0] = -1.0                  # alpha_f (channel 0 is in every configuration)
+        self._c_u[self._env_kind == 0, 0] = -1.0  # alpha_f (channel 0 is in every config)
         self._Se_in = [self._c_u[j] @ self._U_in[steps] for j, steps in enumerate(self._env_steps)]
         n_env = sum(steps.size for steps in self._env_steps)
         self._nv = nz + ns
@@ -281,7 +294,7 @@ class LinearMpc:
         self._P_idx = (np.arange(self._nv), np.arange(self._nv))
         # After whitening (see _linearize) P is constant: identity on w, 2 l2 on each eps.
         self._Px = np.ones(self._nv)
-        self._Px[nz:] = 2.0 * p.slack_l2
+        self._Px[nz:] = 2.0 * self._slack_l2
 
         # Rows: rate (z), amplitude, per envelope y <= bound + eps and y >= -bound - eps,
         # eps >= 0.
@@ -291,7 +304,7 @@ class LinearMpc:
         self._u[:2 * nz] = 1.0
         self._l[m - ns:] = 0.0
         self._q = np.zeros(self._nv)
-        self._q[nz:] = p.slack_l1
+        self._q[nz:] = self._slack_l1
         # OSQP's cost scaling depends on q at setup: reset() restores these vectors.
         self._qp_vectors0 = (self._q.copy(), self._l.copy(), self._u.copy())
 
@@ -317,6 +330,7 @@ class LinearMpc:
         self.schedule_misses = 0
         """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
         self._ltv_mode = p.prediction == 'ltv'
+        self._mz_i = self.channels.index(DELTA_MZ) if DELTA_MZ in self.channels else None
         if self._ltv_mode:
             self._veh = vehicle_vector(vehicle)
             self._ch_idx = np.array(self.channels, dtype=np.int64)
@@ -418,11 +432,12 @@ class LinearMpc:
         """Cost, whitening and constraint columns of a condensed prediction S_u (4, Np, nz)."""
         # Envelope outputs y = c' xi (eqs. 7-8 for the slip angles, with the steer of the
         # step held in xi): c_x on the states, c_u (delta_f, channel 0) on the inputs.
-        c_x = np.zeros((self._ns, NX))
-        c_x[0, [2, 3]] = 1.0, self.vehicle.a / u              # alpha_f = beta + a r/u - delta
-        c_x[1, [2, 3]] = 1.0, -self.vehicle.b / u             # alpha_r = beta - b r/u
-        c_x[2, 3] = 1.0                                       # r
-        c_x[3, 2] = 1.0                                       # beta
+        c_kind = np.zeros((4, NX))
+        c_kind[0, [2, 3]] = 1.0, self.vehicle.a / u           # alpha_f = beta + a r/u - delta
+        c_kind[1, [2, 3]] = 1.0, -self.vehicle.b / u          # alpha_r = beta - b r/u
+        c_kind[2, 3] = 1.0                                    # r
+        c_kind[3, 2] = 1.0                                    # beta
+        c_x = np.ascontiguousarray(c_kind[self._env_kind])
         M, W, G_u, A_z = whiten(S_u, self._sqrt_q, self._H_in, self._G_amp, self._UQ_sum,
                                 c_x, self._env_of, self._env_step, self._env_up, self._env_lo,
                                 self._Se_in_rows, self._m)
@@ -475,7 +490,7 @@ class LinearMpc:
         # With an envelope bound inactive the dual of its eps >= 0 is -slack_l1; starting ADMM
         # there saves it from growing a large dual from zero.
         y0 = np.zeros(self._m)
-        y0[-self._ns:] = -self.params.slack_l1
+        y0[-self._ns:] = -self._slack_l1
         return OsqpQp(self._Px, self._q, self._A_dense, self._A_idx, self._l, self._u,
                       self.params.osqp, y0)
 
@@ -603,6 +618,8 @@ class LinearMpc:
         self._plan: np.ndarray | None = None
         self._traj: tuple[np.ndarray, np.ndarray] | None = None
         self._hint: int | None = None
+        self._d = np.zeros(2)
+        self._r_last: tuple[float, float] | None = None   # (t [s], r [rad/s]) of the last step
         self._speed_ctrl.reset()
         for vec, vec0 in zip((self._q, self._l, self._u), self._qp_vectors0):
             vec[:] = vec0
@@ -654,6 +671,8 @@ class LinearMpc:
             lin = self._ltv(u, xi, kappa, mu)
             self._use(lin)              # its A goes to the solver with the vectors below
             free = lin.free
+            if p.disturbance == 'measured':
+                free = free + self._disturbance_response(lin, self.disturbance(state))
         else:
             lin = self._lin
             # Free response (no moves) of the states: initial state plus the previewed
@@ -668,11 +687,12 @@ class LinearMpc:
         self._q[:nz] = 2.0 * lin.M.T @ wf + lin.G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, mu, u)
         alpha_max = p.slip_max_per_mu * mu
-        bounds = (alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min), bmax)
+        bounds = np.array((alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min),
+                           bmax))[self._env_kind]
         # Free envelope outputs c_x' x + c_u' u_prev at their steps.
         c0 = (np.einsum('ks,sk->k', lin.c_x[self._env_of], free[:, self._env_step])
               + (self._c_u @ self._u_prev)[self._env_of])
-        bound = np.array(bounds)[self._env_of]
+        bound = bounds[self._env_of]
         self._u[self._env_up] = bound - c0
         self._l[self._env_lo] = -bound - c0
         amp = (self._u_prev / self._u_max)[self._per_block]
@@ -741,6 +761,46 @@ class LinearMpc:
                          solve_time=time.perf_counter() - t0, slack=slack,
                          beta_bound=bmax, e_y=proj.e_y, e_psi=proj.e_psi,
                          predicted=predicted, predicted_xy=predicted_xy)
+
+    def disturbance(self, state: Measurement) -> np.ndarray:
+        """Lateral force [N] and yaw moment [N*m] at the CG that the model misses now.
+
+        The measured lateral acceleration and yaw acceleration (the measured yaw rate
+        differenced over the time since the last step) against the model's eq. 9 axle forces
+        at the measured sideslip, yaw rate, road-wheel angle and camber, with the yaw moment
+        commanded last: ``d_F = m a_y - (F_f + F_r + F_gamma)``, ``d_M = I_z r' - (a F_f - b
+        F_r - b F_gamma + delta_mz)``. What neither the tire model nor the allocator's
+        delivery accounts for (load transfer, combined slip, a friction other than the
+        estimate, a moment the motors could not give) shows here. The yaw moment keeps its
+        last value when there is no previous step, or when the step before is not one period
+        back (a skipped or repeated measurement). Updates the state of the estimate: call it
+        once per step (``step`` does, with ``disturbance: measured``).
+        """
+        p, veh = self.params, self.vehicle
+        u = max(state.vx, p.u_min)
+        beta, r = math.atan(state.vy / u), state.r
+        num_f, den_f, num_r, den_r = self._tire
+        F_f, _ = ltv_axle(beta + veh.a * r / u - state.delta_f, state.mu_estimate
+                          * p.front_capacity, veh.C_f, num_f, den_f, p.tire_slope.x_max)
+        F_r, _ = ltv_axle(beta - veh.b * r / u, state.mu_estimate, veh.C_r, num_r, den_r,
+                          p.tire_slope.x_max)
+        F_g = veh.camber_force_gain * state.gamma_r
+        self._d[0] = veh.m * state.ay - (F_f + F_r + F_g)
+        if self._r_last is not None and abs(state.t - self._r_last[0] - p.Ts) < 0.25 * p.Ts:
+            mz = self._u_prev[self._mz_i] if self._mz_i is not None else 0.0
+            r_dot = (r - self._r_last[1]) / (state.t - self._r_last[0])
+            self._d[1] = veh.I_z * r_dot - (veh.a * F_f - veh.b * F_r - veh.b * F_g + mz)
+        self._r_last = (state.t, r)
+        return self._d.copy()
+
+    def _disturbance_response(self, lin: _LtvModel, d: np.ndarray) -> np.ndarray:
+        """States (4, Np) a constant lateral force and yaw moment d = (F_y, M_z) drive."""
+        veh = self.vehicle
+        # The force at the CG as the camber's (a rear lateral force) plus the moment it lacks,
+        # b F_y, in the yaw-moment column: the columns of Gam the model already has.
+        g = (lin.Gam[:, :, GAMMA_R] * (d[0] / veh.camber_force_gain)
+             + lin.Gam[:, :, DELTA_MZ] * (d[1] + veh.b * d[0]))
+        return roll_drift(lin.Phi, g)
 
     def _shifted_plan(self) -> np.ndarray:
         """Previous plan advanced one step (last input held); hold u_prev without a plan."""
