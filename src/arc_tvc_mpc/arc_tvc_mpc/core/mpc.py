@@ -37,7 +37,7 @@ from arc_tvc_mpc.core.model import (
     discretize,
     state_prediction,
 )
-from arc_tvc_mpc.core.params import EARLY_ENVELOPES, MpcParams
+from arc_tvc_mpc.core.params import MpcParams
 from arc_tvc_mpc.core.speed import SpeedController
 
 if TYPE_CHECKING:
@@ -253,23 +253,11 @@ class LinearMpc:
         # angle and yaw rate from k+envelope_start on (a constraint window: the first steps are
         # fixed by the measured state and the model lacks the steer lag there, docs/tuning.md),
         # sideslip at k+stride, k+2 stride, ...
-        # Optional early rows (k+1, k+1+early_stride, ... before envelope_start) of some of
-        # the first three, each with its own, softer slack: a violation the measured state makes
-        # unavoidable there then does not relax the rows from envelope_start on.
-        main = np.arange(p.envelope_start - 1, p.Np, p.envelope_stride)
-        early = np.arange(0, p.envelope_start - 1, p.early_stride)
-        kinds = [0, 1, 2] + ([EARLY_ENVELOPES.index(e) for e in p.early_envelope]
-                             if early.size else []) + [3]
-        self._env_kind = np.array(kinds)
-        self._env_steps = ([main] * 3 + [early] * (len(kinds) - 4)
-                           + [np.arange(p.beta_stride - 1, p.Np, p.beta_stride)])
+        self._env_steps = [np.arange(p.envelope_start - 1, p.Np, p.envelope_stride)] * 3 + [
+            np.arange(p.beta_stride - 1, p.Np, p.beta_stride)]
         self._ns = ns = len(self._env_steps)
-        l1 = np.where(np.arange(ns) - 3 >= 0, p.early_slack_l1, p.slack_l1)
-        l2 = np.where(np.arange(ns) - 3 >= 0, p.early_slack_l2, p.slack_l2)
-        l1[-1], l2[-1] = p.slack_l1, p.slack_l2
-        self._slack_l1, self._slack_l2 = l1, l2
         self._c_u = np.zeros((ns, nu))          # envelope outputs on the inputs: -delta_f in
-        self._c_u[self._env_kind == 0, 0] = -1.0  # alpha_f (channel 0 is in every config)
+        self._c_u[0, 0] = -1.0                  # alpha_f (channel 0 is in every configuration)
         self._Se_in = [self._c_u[j] @ self._U_in[steps] for j, steps in enumerate(self._env_steps)]
         n_env = sum(steps.size for steps in self._env_steps)
         self._nv = nz + ns
@@ -294,7 +282,7 @@ class LinearMpc:
         self._P_idx = (np.arange(self._nv), np.arange(self._nv))
         # After whitening (see _linearize) P is constant: identity on w, 2 l2 on each eps.
         self._Px = np.ones(self._nv)
-        self._Px[nz:] = 2.0 * self._slack_l2
+        self._Px[nz:] = 2.0 * p.slack_l2
 
         # Rows: rate (z), amplitude, per envelope y <= bound + eps and y >= -bound - eps,
         # eps >= 0.
@@ -304,7 +292,7 @@ class LinearMpc:
         self._u[:2 * nz] = 1.0
         self._l[m - ns:] = 0.0
         self._q = np.zeros(self._nv)
-        self._q[nz:] = self._slack_l1
+        self._q[nz:] = p.slack_l1
         # OSQP's cost scaling depends on q at setup: reset() restores these vectors.
         self._qp_vectors0 = (self._q.copy(), self._l.copy(), self._u.copy())
 
@@ -432,12 +420,11 @@ class LinearMpc:
         """Cost, whitening and constraint columns of a condensed prediction S_u (4, Np, nz)."""
         # Envelope outputs y = c' xi (eqs. 7-8 for the slip angles, with the steer of the
         # step held in xi): c_x on the states, c_u (delta_f, channel 0) on the inputs.
-        c_kind = np.zeros((4, NX))
-        c_kind[0, [2, 3]] = 1.0, self.vehicle.a / u           # alpha_f = beta + a r/u - delta
-        c_kind[1, [2, 3]] = 1.0, -self.vehicle.b / u          # alpha_r = beta - b r/u
-        c_kind[2, 3] = 1.0                                    # r
-        c_kind[3, 2] = 1.0                                    # beta
-        c_x = np.ascontiguousarray(c_kind[self._env_kind])
+        c_x = np.zeros((self._ns, NX))
+        c_x[0, [2, 3]] = 1.0, self.vehicle.a / u              # alpha_f = beta + a r/u - delta
+        c_x[1, [2, 3]] = 1.0, -self.vehicle.b / u             # alpha_r = beta - b r/u
+        c_x[2, 3] = 1.0                                       # r
+        c_x[3, 2] = 1.0                                       # beta
         M, W, G_u, A_z = whiten(S_u, self._sqrt_q, self._H_in, self._G_amp, self._UQ_sum,
                                 c_x, self._env_of, self._env_step, self._env_up, self._env_lo,
                                 self._Se_in_rows, self._m)
@@ -490,7 +477,7 @@ class LinearMpc:
         # With an envelope bound inactive the dual of its eps >= 0 is -slack_l1; starting ADMM
         # there saves it from growing a large dual from zero.
         y0 = np.zeros(self._m)
-        y0[-self._ns:] = -self._slack_l1
+        y0[-self._ns:] = -self.params.slack_l1
         return OsqpQp(self._Px, self._q, self._A_dense, self._A_idx, self._l, self._u,
                       self.params.osqp, y0)
 
@@ -687,12 +674,11 @@ class LinearMpc:
         self._q[:nz] = 2.0 * lin.M.T @ wf + lin.G_u @ self._u_prev
         bmax = beta_bound(p.beta_bound, mu, u)
         alpha_max = p.slip_max_per_mu * mu
-        bounds = np.array((alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min),
-                           bmax))[self._env_kind]
+        bounds = (alpha_max, alpha_max, p.yaw_rate_margin * yaw_rate_max(mu, u, p.u_min), bmax)
         # Free envelope outputs c_x' x + c_u' u_prev at their steps.
         c0 = (np.einsum('ks,sk->k', lin.c_x[self._env_of], free[:, self._env_step])
               + (self._c_u @ self._u_prev)[self._env_of])
-        bound = bounds[self._env_of]
+        bound = np.array(bounds)[self._env_of]
         self._u[self._env_up] = bound - c0
         self._l[self._env_lo] = -bound - c0
         amp = (self._u_prev / self._u_max)[self._per_block]

@@ -14,9 +14,6 @@ from arc_tvc_core.config import load, require
 from arc_tvc_core.qp import DaqpSettings, OsqpSettings
 from arc_tvc_core.vehicle import TireSlopeFit
 
-EARLY_ENVELOPES = ('alpha_f', 'alpha_r', 'r')
-"""Envelope outputs that may have rows before ``envelope_start`` (with their own slack)."""
-
 
 @dataclass(frozen=True)
 class SpeedParams:
@@ -46,9 +43,7 @@ class MpcParams:
     (:func:`arc_tvc_mpc.core.mpc.mz_bound`), ``'constant'`` by ``vehicle.mz_max``.
     ``disturbance``: ``'measured'`` adds to the LTV prediction the lateral force and yaw moment
     the model misses at the measured state (:meth:`arc_tvc_mpc.core.mpc.LinearMpc.disturbance`),
-    held over the horizon; ``'none'`` predicts with the model alone. ``early_envelope``: the
-    envelopes (of ``EARLY_ENVELOPES``) that also get rows before ``envelope_start``, at every
-    ``early_stride``-th step from k+1, with their own slack (weights ``early_slack_l1``, ``_l2``).
+    held over the horizon; ``'none'`` predicts with the model alone.
     """
 
     Ts: float = 0.02
@@ -66,10 +61,6 @@ class MpcParams:
     yaw_rate_margin: float = 1.3
     envelope_stride: int = 8
     envelope_start: int = 20
-    early_envelope: tuple[str, ...] = ()
-    early_stride: int = 4
-    early_slack_l1: float = 1.0
-    early_slack_l2: float = 1.0e3
     mz_rate_max: float = 40000.0
     mz_limit: Literal['envelope', 'constant'] = 'envelope'
     u_min: float = 2.0
@@ -109,12 +100,6 @@ class MpcParams:
         require(self.yaw_rate_margin > 0.0, 'yaw_rate_margin', 'must be positive')
         require(1 <= self.envelope_stride <= self.Np, 'envelope_stride', 'must be in [1, Np]')
         require(1 <= self.envelope_start <= self.Np, 'envelope_start', 'must be in [1, Np]')
-        require(all(e in EARLY_ENVELOPES for e in self.early_envelope)
-                and len(set(self.early_envelope)) == len(self.early_envelope), 'early_envelope',
-                f'expected distinct names of {EARLY_ENVELOPES}')
-        require(1 <= self.early_stride <= self.Np, 'early_stride', 'must be in [1, Np]')
-        require(self.early_slack_l1 > 0.0, 'early_slack_l1', 'must be positive')
-        require(self.early_slack_l2 > 0.0, 'early_slack_l2', 'must be positive')
         require(self.mz_rate_max > 0.0, 'mz_rate_max', 'must be positive')
         require(self.u_min > 0.0, 'u_min', 'must be positive')
         require(self.relin_speed_tol > 0.0, 'relin_speed_tol',
