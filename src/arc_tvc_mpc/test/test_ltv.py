@@ -203,3 +203,27 @@ def test_a_constant_disturbance_moves_the_prediction_as_rolling_the_model_with_i
     for i in range(Np):
         x = A_d @ x + G_d[:, 0]
         np.testing.assert_allclose(resp[:, i], x, rtol=1e-5, atol=1e-9 * np.abs(x).max())
+
+
+def test_with_the_measured_disturbance_the_closed_loop_on_the_linear_model_still_tracks(
+        ltv_params, vehicle):
+    # On its own linear model the estimate is only the gap between eq. 9 and Table 1's linear
+    # tire at these small slips: it stays a small fraction of the lateral force and the loop
+    # follows the 60 km/h DLC as without it.
+    speed = 60.0 / 3.6
+    params = dataclasses.replace(ltv_params, disturbance='measured')
+    mpc = LinearMpc(params, vehicle, 'afs_tvc_ac', dlc_path(speed=speed))
+    sim = LinearBicycle(vehicle, speed, x=-10.0, mu=1.0)
+    errors, d_F, f_y = [], [], []
+    for _ in range(int(260.0 / (speed * params.Ts))):
+        state = sim.state()
+        res = mpc.step(state)
+        assert res.solved, res.status
+        errors.append(res.e_y)
+        d_F.append(mpc._d[0])
+        f_y.append(vehicle.m * state.ay)
+        sim.advance(np.array([res.delta_f, res.gamma_r, res.delta_mz]), params.Ts)
+    errors = np.array(errors)
+    assert math.sqrt(np.mean(errors ** 2)) < 0.05
+    assert np.abs(errors).max() < 0.15
+    assert np.abs(d_F).max() < 0.05 * np.abs(f_y).max()

@@ -30,6 +30,7 @@ def test_unknown_key_names_file_and_key(tmp_path):
                                        ('prediction: exact\n', 'prediction'),
                                        ('front_capacity: 0.0\n', 'front_capacity'),
                                        ('ltv_stride: 0\n', 'ltv_stride'),
+                                       ('disturbance: filtered\n', 'disturbance'),
                                        ('relin_speed_tol: 0.0\n', 'relin_speed_tol'),
                                        ('schedule_margin: -1.0\n', 'schedule_margin'),
                                        ('osqp:\n  adaptive_rho_interval: 0\n',

@@ -71,7 +71,7 @@ class MpcParams:
     prediction: Literal['linear', 'ltv'] = 'ltv'
     front_capacity: float = 0.894
     ltv_stride: int = 4
-    disturbance: Literal['none', 'measured'] = 'measured'
+    disturbance: Literal['none', 'measured'] = 'none'
     osqp: OsqpSettings = field(default_factory=OsqpSettings)
     daqp: DaqpSettings = field(default_factory=DaqpSettings)
     speed: SpeedParams = field(default_factory=SpeedParams)

@@ -25,7 +25,7 @@ solver: daqp            # QP backend: daqp | osqp (docs/mpc.md: measured compari
 prediction: ltv         # ltv: linearized along the plan with eq. 9 tires; linear: eqs. 14-21
 front_capacity: 0.894   # front eq. 9 friction / mu: the car's steady max a_y 0.760 g on mu 0.85
 ltv_stride: 4           # steps between the LTV linearizations along the horizon (80 ms)
-disturbance: measured   # add the lateral force and yaw moment the model misses now (docs/mpc.md)
+disturbance: none       # measured: predict with the force and moment the model misses (docs/mpc.md)
 osqp:
   eps_abs: 1.0e-3
   eps_rel: 1.0e-3
