@@ -21,14 +21,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, INPUTS
+from arc_tvc_core.configs import CHANNELS, CONFIGS, DELTA_MZ, GAMMA_R, INPUTS
 from arc_tvc_core.limits import beta_max, beta_max_eq26, yaw_rate_max
 from arc_tvc_core.measurement import Measurement
 from arc_tvc_core.path import ReferencePath
 from arc_tvc_core.qp import DaqpQp, OsqpQp, QpSolution
 from arc_tvc_core.vehicle import G, VehicleParams, motor_torque_limit
+from arc_tvc_mpc.core.ltv import axle as ltv_axle
 from arc_tvc_mpc.core.ltv import predict as ltv_predict
-from arc_tvc_mpc.core.ltv import vehicle_vector, whiten
+from arc_tvc_mpc.core.ltv import roll_drift, vehicle_vector, whiten
 from arc_tvc_mpc.core.model import (
     NX,
     blocking_matrix,
@@ -317,6 +318,7 @@ class LinearMpc:
         self.schedule_misses = 0
         """Linearizations computed in :meth:`step` (speeds off the precomputed grid)."""
         self._ltv_mode = p.prediction == 'ltv'
+        self._mz_i = self.channels.index(DELTA_MZ) if DELTA_MZ in self.channels else None
         if self._ltv_mode:
             self._veh = vehicle_vector(vehicle)
             self._ch_idx = np.array(self.channels, dtype=np.int64)
@@ -603,6 +605,8 @@ class LinearMpc:
         self._plan: np.ndarray | None = None
         self._traj: tuple[np.ndarray, np.ndarray] | None = None
         self._hint: int | None = None
+        self._d = np.zeros(2)
+        self._r_last: tuple[float, float] | None = None   # (t [s], r [rad/s]) of the last step
         self._speed_ctrl.reset()
         for vec, vec0 in zip((self._q, self._l, self._u), self._qp_vectors0):
             vec[:] = vec0
@@ -654,6 +658,8 @@ class LinearMpc:
             lin = self._ltv(u, xi, kappa, mu)
             self._use(lin)              # its A goes to the solver with the vectors below
             free = lin.free
+            if p.disturbance == 'measured':
+                free = free + self._disturbance_response(lin, self.disturbance(state))
         else:
             lin = self._lin
             # Free response (no moves) of the states: initial state plus the previewed
@@ -741,6 +747,46 @@ class LinearMpc:
                          solve_time=time.perf_counter() - t0, slack=slack,
                          beta_bound=bmax, e_y=proj.e_y, e_psi=proj.e_psi,
                          predicted=predicted, predicted_xy=predicted_xy)
+
+    def disturbance(self, state: Measurement) -> np.ndarray:
+        """Lateral force [N] and yaw moment [N*m] at the CG that the model misses now.
+
+        The measured lateral acceleration and yaw acceleration (the measured yaw rate
+        differenced over the time since the last step) against the model's eq. 9 axle forces
+        at the measured sideslip, yaw rate, road-wheel angle and camber, with the yaw moment
+        commanded last: ``d_F = m a_y - (F_f + F_r + F_gamma)``, ``d_M = I_z r' - (a F_f - b
+        F_r - b F_gamma + delta_mz)``. What neither the tire model nor the allocator's
+        delivery accounts for (load transfer, combined slip, a friction other than the
+        estimate, a moment the motors could not give) shows here. The yaw moment keeps its
+        last value when there is no previous step, or when the step before is not one period
+        back (a skipped or repeated measurement). Updates the state of the estimate: call it
+        once per step (``step`` does, with ``disturbance: measured``).
+        """
+        p, veh = self.params, self.vehicle
+        u = max(state.vx, p.u_min)
+        beta, r = math.atan(state.vy / u), state.r
+        num_f, den_f, num_r, den_r = self._tire
+        F_f, _ = ltv_axle(beta + veh.a * r / u - state.delta_f, state.mu_estimate
+                          * p.front_capacity, veh.C_f, num_f, den_f, p.tire_slope.x_max)
+        F_r, _ = ltv_axle(beta - veh.b * r / u, state.mu_estimate, veh.C_r, num_r, den_r,
+                          p.tire_slope.x_max)
+        F_g = veh.camber_force_gain * state.gamma_r
+        self._d[0] = veh.m * state.ay - (F_f + F_r + F_g)
+        if self._r_last is not None and abs(state.t - self._r_last[0] - p.Ts) < 0.25 * p.Ts:
+            mz = self._u_prev[self._mz_i] if self._mz_i is not None else 0.0
+            r_dot = (r - self._r_last[1]) / (state.t - self._r_last[0])
+            self._d[1] = veh.I_z * r_dot - (veh.a * F_f - veh.b * F_r - veh.b * F_g + mz)
+        self._r_last = (state.t, r)
+        return self._d.copy()
+
+    def _disturbance_response(self, lin: _LtvModel, d: np.ndarray) -> np.ndarray:
+        """States (4, Np) a constant lateral force and yaw moment d = (F_y, M_z) drive."""
+        veh = self.vehicle
+        # The force at the CG as the camber's (a rear lateral force) plus the moment it lacks,
+        # b F_y, in the yaw-moment column: the columns of Gam the model already has.
+        g = (lin.Gam[:, :, GAMMA_R] * (d[0] / veh.camber_force_gain)
+             + lin.Gam[:, :, DELTA_MZ] * (d[1] + veh.b * d[0]))
+        return roll_drift(lin.Phi, g)
 
     def _shifted_plan(self) -> np.ndarray:
         """Previous plan advanced one step (last input held); hold u_prev without a plan."""

@@ -41,6 +41,9 @@ class MpcParams:
     slip_max_per_mu * mu`` [rad], ``|r| <= yaw_rate_margin * mu g / u`` and the sideslip bound.
     ``mz_limit``: ``'envelope'`` bounds delta_mz by what the motors and the tires can deliver now
     (:func:`arc_tvc_mpc.core.mpc.mz_bound`), ``'constant'`` by ``vehicle.mz_max``.
+    ``disturbance``: ``'measured'`` adds to the LTV prediction the lateral force and yaw moment
+    the model misses at the measured state (:meth:`arc_tvc_mpc.core.mpc.LinearMpc.disturbance`),
+    held over the horizon; ``'none'`` predicts with the model alone.
     """
 
     Ts: float = 0.02
@@ -68,6 +71,7 @@ class MpcParams:
     prediction: Literal['linear', 'ltv'] = 'ltv'
     front_capacity: float = 0.894
     ltv_stride: int = 4
+    disturbance: Literal['none', 'measured'] = 'none'
     osqp: OsqpSettings = field(default_factory=OsqpSettings)
     daqp: DaqpSettings = field(default_factory=DaqpSettings)
     speed: SpeedParams = field(default_factory=SpeedParams)
