@@ -183,7 +183,7 @@ class GraphNode(LifecycleNode):
         """Wait up to :data:`MATCH_WAIT_S` until the gate holds again, then warn what does not.
 
         A peer discovered after the gate was satisfied (an outside listener our nodes learned
-        of late, graph.OUTSIDE_DISCOVERY_S) is matched before the node's first message.
+        of late, ``run_sil --discovery-wait``) is matched before the node's first message.
         """
         if self.gate is None:
             return
