@@ -366,9 +366,13 @@ def test_after_a_2_s_stall_the_mpc_skips_its_backlog_and_no_old_command_reaches_
         tmp_path):
     """SIGSTOP of the MPC for 2 s of a realtime run, then SIGCONT.
 
-    The states queued meanwhile are older than their maximum age (stale_periods x 10 ms) and
-    are passed over; the MPC steps on fresh states only, so every steering command it sends
-    answers a state at most 3 MPC periods older than the newest one the recorder had then.
+    The states queued meanwhile are passed over: older than their maximum age (stale_periods x
+    10 ms), or stamped ahead of the MPC's clock while its own /clock backlog is not taken yet.
+    A command older than its maximum age (3 MPC periods) at the plant is refused there: one
+    written just before the stop and delivered after it, or one the resumed MPC computed on a
+    state the redelivery brought late. The plant's clock is never behind the newest state the
+    recorder had, so every command that arrived older than that at the recorder counts among
+    the plant's refusals.
     """
     out = tmp_path / 'run'
     run = SilRun(out, '--scenario', str(short_scenario(tmp_path, 6.0)), '--mode', 'realtime')
@@ -382,11 +386,16 @@ def test_after_a_2_s_stall_the_mpc_skips_its_backlog_and_no_old_command_reaches_
             newest = max(newest, stamp)
         else:
             ages.append((newest - stamp) * 1e-9)
-    print(f'{len(ages)} steering commands, the oldest {max(ages):.3f} s behind the newest state')
-    assert max(ages) <= 0.06 + 1e-9
+    old = [age for age in ages if age > 0.06 + 1e-9]
     kpis = json.loads((out / 'kpis.json').read_text())
-    skipped = kpis['rejected_inputs']['mpc'].get('vehicle/state.header.stamp:expired', 0)
-    assert skipped > 100, kpis['rejected_inputs']
+    rejected = kpis['rejected_inputs']
+    refused = rejected.get('plant', {}).get('control/steering.header.stamp:expired', 0)
+    print(f'{len(ages)} steering commands, {len(old)} older than 60 ms at the recorder '
+          f'({[round(a, 3) for a in old]}), {refused} refused by the plant as expired')
+    assert len(old) <= refused, rejected
+    skipped = sum(rejected['mpc'].get(f'vehicle/state.header.stamp:{kind}', 0)
+                  for kind in ('expired', 'stamp_future'))
+    assert skipped > 100, rejected
     # The MPC was silent for 2 s: the run is not a result, and says where.
     assert code == 1, err
     assert 'control/yaw_moment' in kpis['failure']
